@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import functools
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import MappingProxyType
 from typing import Mapping
@@ -173,8 +173,7 @@ def _load(root: Path, ref_id: str, hip: str, side: str) -> Reference:
         table = pd.read_csv(path)
         _check_cycles(table, ["subject", "side"], path)
         subject_ids = tuple(sorted(table["subject"].unique()))
-        curves = {key: Curve(c.unit, c.convention, c.mean, c.sd, c.n,
-                             _frozen(subject_curves(table, "_".join(key), side)))
+        curves = {key: replace(c, subjects=_frozen(subject_curves(table, "_".join(key), side)))
                   for key, c in curves.items()}
     if hip == "thigh_inclination":
         curves[("hip", "angle")] = curves[("thigh", "angle")]
