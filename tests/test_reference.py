@@ -206,8 +206,9 @@ def test_every_dataset_in_provenance():
         assert licence in provenance
 
 
-def test_reference_core_imports_no_web_layer():
-    code = "import sys, pathogait.reference; print(sorted(m for m in sys.modules if m.split('.')[0] in {'fastapi', 'pydantic', 'uvicorn', 'starlette'}))"
+def test_core_modules_import_no_web_layer():
+    code = ("import sys, pathogait.reference, pathogait.compare; print(sorted(m for m in sys.modules "
+            "if m.split('.')[0] in {'fastapi', 'pydantic', 'uvicorn', 'starlette'}))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "[]"
