@@ -15,7 +15,7 @@ from typing import Protocol
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from . import _generated_dynamics as gen
+from .actuation import TorqueLimits, apply_limits
 from .control import ControllerGains, StepReference, control
 from .dynamics import total_energy
 from .errors import PathogaitError
@@ -37,9 +37,11 @@ class Status(str, Enum):
 class TorqueModifier(Protocol):
     """What the muscles deliver of the commanded torque (see :mod:`pathogait.pathology`)."""
 
-    def applied_torque(self, torque: np.ndarray, stance_side: str) -> np.ndarray: ...
+    def torque_limits(self, stance_side: str) -> TorqueLimits:
+        """Strength kept and caps of T1..T5 while ``stance_side`` is the stance leg."""
 
-    def knee_bias(self, side: str, default: float) -> float: ...
+    def knee_bias(self, side: str, default: float) -> float:
+        """Stance-knee bias σ (rad) of the physical leg ``side``."""
 
 
 @dataclass(frozen=True)
@@ -218,15 +220,15 @@ def _period(starts: list[np.ndarray], tol: float) -> int | None:
 def _step(k, side, q0, dq0, targets, gait, modifier, params, gains, options, t_offset):
     """Integrate one step; return (trajectory record, summary, relabelled post-impact state)."""
     ref = StepReference.at_step_start(q0, dq0, targets, params)
-    p = params.vector
     pts = params.points
     tip, hip = pts["swing_tip"], pts["hip"]
     hip_min = options.hip_min_fraction * params.leg_length_m
+    limits = modifier.torque_limits(side) if modifier else TorqueLimits.unlimited()
+    unlimited = limits.is_unlimited
 
     def torques(t, q, dq):
         out = control(t, q, dq, ref, gains, params)
-        applied = modifier.applied_torque(out.torque, side) if modifier else out.torque
-        return out, applied
+        return out, (out.torque if unlimited else apply_limits(out.torque, limits))
 
     def rhs(t, x):
         out, applied = torques(t, x[:5], x[5:])
@@ -321,7 +323,6 @@ def _sample(sol, t_end, k, side, torques, params, options, t_offset) -> dict:
     ts = np.linspace(0.0, t_end, n)
     xs = sol.sol(ts).T
     xs[-1] = sol.y[:, -1]
-    p = params.vector
     com = params.com_total
     m, g = params.total_mass_kg, params.gravity_m_s2
     cmd, app, err, grf = (np.empty((n, 5)), np.empty((n, 5)), np.empty((n, 4)), np.empty((n, 2)))
