@@ -1,4 +1,4 @@
-"""Command line: ``pathogait simulate`` (more sub-commands join as the project grows)."""
+"""Command line: simulate, compare, references, reproduce, serve."""
 
 from __future__ import annotations
 
@@ -8,8 +8,7 @@ import sys
 
 from .errors import PathogaitError
 from .gaits import GaitParameters, StepLengthReading
-from .report import simulation_summary
-from .simulate import SimulationOptions, simulate
+from .presets import PRESETS
 
 
 def _add_gait_options(parser: argparse.ArgumentParser) -> None:
@@ -22,42 +21,106 @@ def _add_gait_options(parser: argparse.ArgumentParser) -> None:
                         default=d.step_length_reading.value,
                         help="foot_separation: SL is the distance between the feet at touchdown (default); "
                              "printed: c1 = -4Hm/SL^2 as printed in the paper")
-    parser.add_argument("--steps", type=int, default=SimulationOptions().max_steps, help="maximum number of steps")
+    parser.add_argument("--steps", type=int, default=40, help="maximum number of steps")
+    parser.add_argument("--preset", choices=list(PRESETS), default="normal", help="pathology preset")
+    parser.add_argument("--severity", type=float, default=100.0, help="severity in %% (0 normal, 100 the paper)")
+    parser.add_argument("--side", choices=["right", "left"], default="right", help="affected / reference leg")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
 
 
-def _gait(args: argparse.Namespace) -> GaitParameters:
-    return GaitParameters(args.step_length, args.speed, args.clearance, args.knee_bias, args.step_length_reading)
+def _request(args: argparse.Namespace, **extra):
+    from .analysis import AnalysisRequest
+
+    gait = GaitParameters(args.step_length, args.speed, args.clearance, args.knee_bias, args.step_length_reading)
+    return AnalysisRequest(gait=gait, preset=args.preset, severity_pct=args.severity, side=args.side,
+                           max_steps=args.steps, **extra)
 
 
-def _print_summary(summary: dict) -> None:
-    print(f"status: {summary['status']} — {summary['message']}")
-    g = summary["gait"]
-    print(f"gait: SL {g['step_length_m']} m ({g['step_length_reading']} reading), Vp {g['speed_m_s']} m/s, "
-          f"Hm {g['clearance_m']} m, σ {g['knee_bias_rad']} rad")
-    if summary["step_period_s"] is not None:
-        print(f"steps walked: {len(summary['steps'])}; step period {summary['step_period_s']:.4f} s, "
-              f"cadence {summary['cadence_steps_per_min']:.1f} steps/min, speed {summary['speed_m_s']:.3f} m/s, "
-              f"step length {summary['step_length_m']:.3f} m")
+def _print_json(data) -> None:
+    json.dump(data, sys.stdout, indent=1, allow_nan=False)
+    print()
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
-    result = simulate(_gait(args), options=SimulationOptions(max_steps=args.steps))
-    summary = simulation_summary(result)
+    from .analysis import analyse
+
+    out = analyse(_request(args))
     if args.json:
-        json.dump(summary, sys.stdout, indent=1, allow_nan=False)
-        print()
-    else:
-        _print_summary(summary)
+        _print_json(out)
+        return 0
+    print(f"{out['preset']} at {out['severity_pct']:g} %: {out['status']} — {out['message']}")
+    g = out["gait"]
+    print(f"gait: SL {g['step_length_m']} m ({g['step_length_reading']} reading), Vp {g['speed_m_s']} m/s, "
+          f"Hm {g['clearance_m']} m, σ {g['knee_bias_rad']} rad; {len(out['steps'])} steps simulated")
+    if out["spatiotemporal"]:
+        st = out["spatiotemporal"]
+        print(f"step time {st['step_time_s']:.4f} s, cadence {st['cadence_steps_per_min']:.1f} steps/min, "
+              f"speed {st['speed_m_s']:.3f} m/s, step length {st['step_length_m']:.3f} m, "
+              f"stance {st['stance_pct']:.1f} %")
+        c = out["comparison"]["reference"]
+        gvs = ", ".join(f"{j} {v['gvs']:.1f}°" for j, v in c["joints"].items())
+        print(f"vs {c['reference']['title']}: GVS {gvs}; sagittal GPS {c['sagittal_gps']:.1f}°")
     return 0
+
+
+def cmd_compare(args: argparse.Namespace) -> int:
+    from .analysis import analyse
+
+    out = analyse(_request(args, reference=args.reference, hip=args.hip))
+    data = {"status": out["status"], "message": out["message"], "input": out["input"],
+            "comparison": out["comparison"], "cycle_note": out["cycle_note"]}
+    if args.json:
+        _print_json(data)
+        return 0
+    if out["comparison"] is None:
+        print(f"{out['status']}: {out['message']} — no gait cycle to compare")
+        return 0
+    c = out["comparison"]["reference"]
+    print(f"{c['reference']['title']} ({out['status']})")
+    for joint, v in c["joints"].items():
+        print(f"  {joint:6s} GVS {v['gvs']:6.2f}°  r {v['correlation']:+.2f}  shift {v['timing_shift_percent']:+.0f} %")
+    print(f"  sagittal GPS {c['sagittal_gps']:.2f}°")
+    return 0
+
+
+def cmd_references(args: argparse.Namespace) -> int:
+    from .reference import list_references
+
+    refs = list_references()
+    if args.json:
+        _print_json(refs)
+    else:
+        for r in refs:
+            print(f"{r['id']:34s} n={r['n']:<3} {r['title']}")
+    return 0
+
+
+def cmd_serve(args: argparse.Namespace) -> int:
+    from .api.server import run
+
+    return run(host=args.host, port=args.port, workers=args.workers)
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="pathogait", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
-    sim = sub.add_parser("simulate", help="simulate walking and print a summary")
+    sim = sub.add_parser("simulate", help="simulate a gait (normal by default) and summarise it")
     _add_gait_options(sim)
-    sim.add_argument("--json", action="store_true", help="print one JSON object")
     sim.set_defaults(func=cmd_simulate)
+    cmp_ = sub.add_parser("compare", help="compare a simulated gait cycle with a human reference")
+    _add_gait_options(cmp_)
+    cmp_.add_argument("--reference", default="fukuchi2018-adults", help="reference dataset id (see references)")
+    cmp_.add_argument("--hip", choices=["flexion", "thigh_inclination"], default="flexion",
+                      help="compare the hip as flexion or as thigh inclination (adults only)")
+    cmp_.set_defaults(func=cmd_compare)
+    refs = sub.add_parser("references", help="list the human reference datasets")
+    refs.add_argument("--json", action="store_true")
+    refs.set_defaults(func=cmd_references)
+    srv = sub.add_parser("serve", help="serve the dashboard and the REST API")
+    srv.add_argument("--host", default=None, help="bind address (default from settings: 127.0.0.1)")
+    srv.add_argument("--port", type=int, default=None, help="port (default from settings: 8000)")
+    srv.add_argument("--workers", type=int, default=None, help="simulation worker processes (default: cores)")
+    srv.set_defaults(func=cmd_serve)
     args = parser.parse_args(argv)
     try:
         return args.func(args)

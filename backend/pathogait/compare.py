@@ -17,13 +17,10 @@ from types import MappingProxyType
 import numpy as np
 
 from .errors import PathogaitError
+from .gaitcycle import RANCHO_PHASES
 from .reference import Curve, Reference
 
 #: Rancho Los Amigos phases, % of the gait cycle (human standard).
-RANCHO_PHASES = MappingProxyType({
-    "IC": (0.0, 2.0), "LR": (2.0, 12.0), "MSt": (12.0, 31.0), "TSt": (31.0, 50.0),
-    "PSw": (50.0, 62.0), "ISw": (62.0, 75.0), "MSw": (75.0, 87.0), "TSw": (87.0, 100.0),
-})
 JOINTS = ("hip", "knee", "ankle")
 
 
