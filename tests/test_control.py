@@ -5,7 +5,7 @@ import pytest
 from scipy.optimize import fsolve
 
 from pathogait import dynamics
-from pathogait.control import ControllerGains, StepReference, control, error_trajectory
+from pathogait.control import LAWS, ControllerGains, StepReference, control, error_trajectory
 from pathogait.gaits import (ConstraintTargets, GaitParameters, StepLengthReading, constrained_velocity,
                              constraint_kinematics, initial_configuration)
 from pathogait.model import BipedParameters
@@ -28,16 +28,17 @@ def _nominal_motion(gait, t):
     return q0, q, dq, ddq, targets
 
 
+@pytest.mark.parametrize("law", LAWS)
 @pytest.mark.parametrize("reading", list(StepLengthReading))
 @pytest.mark.parametrize("fraction", [0.1, 0.5, 0.9])
-def test_commanded_torque_equals_inverse_dynamics_on_nominal_motion(reading, fraction):
+def test_commanded_torque_equals_inverse_dynamics_on_nominal_motion(reading, fraction, law):
     gait = GaitParameters(step_length_reading=reading)
     t = fraction * gait.nominal_step_time_s
     q0, q, dq, ddq, targets = _nominal_motion(gait, t)
     ref = StepReference.at_step_start(q0, constrained_velocity(q0, gait, gait.knee_bias_rad, PARAMS), targets, PARAMS)
     np.testing.assert_allclose(ref.e0, 0, atol=1e-9)
     np.testing.assert_allclose(ref.de0, 0, atol=1e-9)
-    out = control(t, q, dq, ref, GAINS, PARAMS)
+    out = control(t, q, dq, ref, ControllerGains(law=law), PARAMS)
     np.testing.assert_allclose(out.error, 0, atol=1e-9)
     np.testing.assert_allclose(out.sliding, 0, atol=1e-8)
     inverse = dynamics.mass_matrix(q, PARAMS) @ ddq + dynamics.bias_forces(q, dq, PARAMS)
@@ -81,3 +82,19 @@ def test_gains_are_validated_by_name():
         ControllerGains(k=-1.0)
     with pytest.raises(PathogaitError, match="gains.lam"):
         ControllerGains(lam=(1.0, 2.0))
+    with pytest.raises(PathogaitError, match="gains.law"):
+        ControllerGains(law="bang_bang")
+
+
+def test_slotine_li_adds_inertia_scaled_damping_off_the_surface():
+    gait = GaitParameters()
+    q0, q, dq, _, targets = _nominal_motion(gait, 0.2)
+    ref = StepReference.at_step_start(q0, constrained_velocity(q0, gait, gait.knee_bias_rad, PARAMS), targets, PARAMS)
+    kick = np.array([0.0, 0.0, 0.0, 0.05, 0.0])  # s = kick, inside the boundary layer
+    ct = control(0.2, q, dq + kick, ref, ControllerGains(law="computed_torque"), PARAMS)
+    sl = control(0.2, q, dq + kick, ref, ControllerGains(law="slotine_li", kd=20.0), PARAMS)
+    np.testing.assert_allclose(ct.sliding, kick, atol=1e-8)
+    M = dynamics.mass_matrix(q, PARAMS)
+    C = dynamics.coriolis_matrix(q, dq + kick, PARAMS)
+    # T_sl − T_ct = C (q̇r − q̇) − kd diag(M) s = −(C + kd diag(M)) s
+    np.testing.assert_allclose(sl.torque - ct.torque, -(C @ kick) - 20.0 * np.diag(M) * kick, atol=1e-8)

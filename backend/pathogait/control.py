@@ -7,7 +7,16 @@ rate, which removes the reaching phase. With Γ = [Γm; Γl]:
     q̇r = Γ⁻¹ [γ̇m − Λ ẽm ; Vp + γl],       γl = el0 e^{−α5 t},  el = Γl q̇ − Vp
     q̈r = Γ⁻¹ ([γ̈m − Λ dẽm/dt ; γ̇l] − Γ̇ q̇r)
     s  = q̇ − q̇r                                         (eq. 12)
-    T  = M (q̈r − K sat(s/Φ)) + C q̇ + G                  (variable structure law with a boundary layer)
+
+and one of two variable-structure laws with a boundary layer (``ControllerGains.law``):
+
+    computed_torque:  T = M (q̈r − K sat(s/Φ)) + C q̇ + G                       (DESIGN.md §3)
+    slotine_li:       T = M (q̈r − K sat(s/Φ)) + C q̇r + G − kd diag(M) s       (Slotine & Li 1987)
+
+Both give the same torque when s = 0, so the unmodified gait is identical under either; they differ in how
+they respond when the muscles do not deliver the commanded torque (s ≠ 0). The Slotine–Li form adds joint
+damping on s scaled by each joint's own inertia, which keeps the weakened gaits of the paper walking
+(README, "Controller law").
 """
 
 from __future__ import annotations
@@ -23,25 +32,35 @@ from .gaits import ConstraintTargets, constraint_kinematics
 from .model import BipedParameters
 
 
+LAWS = ("slotine_li", "computed_torque")
+
+
 @dataclass(frozen=True)
 class ControllerGains:
     """Gains of the sliding-mode law.
 
     alpha (1/s): decay rates α1..α4 of γm and α5 of γl; lam (1/s): sliding-surface slopes Λ = diag(λ1..λ4);
-    k (rad/s^2): switching gain K; boundary (rad/s): boundary-layer thickness Φ of sat(s/Φ).
+    k (rad/s^2): switching gain K; boundary (rad/s): boundary-layer thickness Φ of sat(s/Φ);
+    law: "slotine_li" or "computed_torque"; kd (1/s): damping of the Slotine–Li law, K_D = kd diag(M).
     """
 
     alpha: tuple[float, float, float, float, float] = (10.0, 10.0, 10.0, 10.0, 10.0)
     lam: tuple[float, float, float, float] = (10.0, 10.0, 10.0, 10.0)
     k: float = 20.0
     boundary: float = 0.1
+    law: str = "slotine_li"
+    kd: float = 20.0
 
     def __post_init__(self) -> None:
+        if self.law not in LAWS:
+            raise PathogaitError("gains.law", f"must be one of {', '.join(LAWS)}, got {self.law!r}")
         for name, size in (("alpha", 5), ("lam", 4)):
             values = tuple(float(v) for v in getattr(self, name))
             if len(values) != size or not all(np.isfinite(v) and v > 0 for v in values):
                 raise PathogaitError(f"gains.{name}", f"must be {size} positive numbers, got {values!r}")
             object.__setattr__(self, name, values)
+        if not (np.isfinite(self.kd) and self.kd >= 0):
+            raise PathogaitError("gains.kd", f"must be a non-negative number, got {self.kd!r}")
         for name in ("k", "boundary"):
             value = getattr(self, name)
             if not (np.isfinite(value) and value > 0):
@@ -100,6 +119,12 @@ def control(t: float, q: np.ndarray, dq: np.ndarray, ref: StepReference, gains: 
     s = dq - dqr
     p = params.vector
     M = gen.mass_matrix(q, p)
-    bias = gen.coriolis_matrix(q, dq, p) @ dq + gen.gravity_vector(q, p)
-    torque = M @ (ddqr - gains.k * np.clip(s / gains.boundary, -1.0, 1.0)) + bias
+    C = gen.coriolis_matrix(q, dq, p)
+    G = gen.gravity_vector(q, p)
+    bias = C @ dq + G
+    torque = M @ (ddqr - gains.k * np.clip(s / gains.boundary, -1.0, 1.0))
+    if gains.law == "slotine_li":
+        torque += C @ dqr + G - gains.kd * np.diag(M) * s
+    else:
+        torque += bias
     return ControlOutput(torque, s, em, gamma, M, bias)
