@@ -75,10 +75,10 @@ def test_presets_scale_from_normal_to_paper_case():
     assert build_pathology("myelodysplasia", 0).is_normal
     paper = build_pathology("myelodysplasia", 100)
     for side in ("right", "left"):
-        assert paper.group_limits("hip", "extensor", side) == (pytest.approx(0.75), np.inf)
-        assert paper.group_limits("ankle", "extensor", side) == (pytest.approx(0.10), np.inf)
+        assert paper.group_limits("hip", "extensor", side) == (pytest.approx(0.25), np.inf)
+        assert paper.group_limits("ankle", "extensor", side) == (pytest.approx(0.90), np.inf)
     half = build_pathology("myelodysplasia", 50)
-    assert half.group_limits("hip", "extensor", "left")[0] == pytest.approx(0.875)
+    assert half.group_limits("hip", "extensor", "left")[0] == pytest.approx(0.625)
     polio = build_pathology("poliomyelitis", 100, "left", knee_extension_peak=150.0)
     assert polio.group_limits("knee", "extensor", "left") == (1.0, pytest.approx(24.0))
     assert polio.group_limits("knee", "extensor", "right") == (1.0, np.inf)

@@ -3,9 +3,11 @@
 Severity 0 % is the normal gait and 100 % the paper's case; strengths and caps move linearly in between and
 continue past 100 % up to total loss (strength 0 or cap 0), where ``max_severity_pct`` stops them.
 
-Reading of the paper's "weakness factor" (DESIGN.md §4): myelodysplasia uses **strength kept** = the printed
-factor, i.e. hip extensors keep 75 % and ankle extensors keep 10 % of the commanded torque. The other reading
-(75 % and 10 % removed) was tried: see README, "Pathology presets", for the evidence.
+Reading of the paper's "weakness factor" (DESIGN.md §4): myelodysplasia uses **fraction removed**, the
+paper's own definition ("a weakness factor that scales down the torques by a certain percentage"): hip
+extensors keep 25 % and ankle extensors 90 % of the commanded torque. The other reading (75 % and 10 % kept)
+loses ground contact in the first step: with 10 % of the plantarflexor torque the point-foot model cannot
+hold its forward rotation about the stance foot (README, "Pathology presets", gives the evidence).
 """
 
 from __future__ import annotations
@@ -21,9 +23,9 @@ from .simulate import SimulationResult
 #: Paper §4.4: the knee-extension cap of 25 N m was "approximately 16 % of the maximum knee extension torque
 #: for the normal cycle"; the cap is kept as that fraction so that it scales with the model.
 POLIO_CAP_FRACTION = 0.16
-#: Paper §4.3 weakness factors, read as strength kept.
-MYELO_HIP_EXTENSOR_KEPT = 0.75
-MYELO_ANKLE_EXTENSOR_KEPT = 0.10
+#: Paper §4.3 weakness factors 75 % (hip extensors) and 10 % (ankle extensors), read as the fraction removed.
+MYELO_HIP_EXTENSOR_KEPT = 0.25
+MYELO_ANKLE_EXTENSOR_KEPT = 0.90
 #: Paper §4.4, Fig. 5: stance-knee bias of the hyperextending polio leg (rad).
 POLIO_HYPEREXTENSION_SIGMA = -0.15
 
@@ -47,12 +49,13 @@ PRESETS = {
                "no torque modification"),
         Preset("myelodysplasia", "Myelodysplasia (soleus and hip-extensor weakness)",
                "Weak hip extensors and soleus (an ankle extensor) on both legs, as in myelodysplasia "
-               "(Perry 1992). The hip extensors keep 75 % and the ankle extensors 10 % of the torque the "
-               "controller asks for; the gait constraints are unchanged. Clinically: excessive knee and hip "
+               "(Perry 1992). The paper's weakness factors (75 % hip, 10 % ankle) scale the torques down: the hip "
+               "extensors keep 25 % and the ankle extensors 90 % of the torque the controller asks for; the "
+               "gait constraints are unchanged. Clinically: excessive knee and hip "
                "flexion at initial contact and loading response, then excessive knee flexion with reduced hip "
                "flexion in mid and terminal stance.", "§4.3", False,
-               100.0 / (1 - MYELO_ANKLE_EXTENSOR_KEPT),
-               "hip extensors keep 75 %, ankle extensors keep 10 % of the commanded torque, both legs"),
+               100.0 / (1 - MYELO_HIP_EXTENSOR_KEPT),
+               "hip extensors keep 25 %, ankle extensors keep 90 % of the commanded torque, both legs"),
         Preset("poliomyelitis", "Poliomyelitis (quadriceps insufficiency)",
                "Partial paralysis of the quadriceps of one leg: its knee-extension torque saturates at 16 % of "
                "the normal gait's maximum (the paper's 25 N m). Clinically: excessive knee and hip flexion "
