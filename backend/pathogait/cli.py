@@ -95,6 +95,18 @@ def cmd_references(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_reproduce(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from .reproduce import run_cases, write_outputs
+
+    verdicts = write_outputs(run_cases(side=args.side, max_steps=args.steps), Path(args.out))
+    for v in verdicts:
+        print(f"{v['section']:14s} {v['verdict']:15s} {v['claim']}")
+    print(f"wrote {args.out}/REPORT.md")
+    return 0
+
+
 def cmd_serve(args: argparse.Namespace) -> int:
     from .api.server import run
 
@@ -116,6 +128,11 @@ def main(argv: list[str] | None = None) -> int:
     refs = sub.add_parser("references", help="list the human reference datasets")
     refs.add_argument("--json", action="store_true")
     refs.set_defaults(func=cmd_references)
+    rep = sub.add_parser("reproduce", help="run the paper's experiments: Figures 2-5 and REPORT.md")
+    rep.add_argument("--out", required=True, help="output directory")
+    rep.add_argument("--side", choices=["right", "left"], default="right", help="affected leg of the polio cases")
+    rep.add_argument("--steps", type=int, default=40, help="maximum number of steps per case")
+    rep.set_defaults(func=cmd_reproduce)
     srv = sub.add_parser("serve", help="serve the dashboard and the REST API")
     srv.add_argument("--host", default=None, help="bind address (default from settings: 127.0.0.1)")
     srv.add_argument("--port", type=int, default=None, help="port (default from settings: 8000)")
