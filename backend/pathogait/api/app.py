@@ -1,0 +1,48 @@
+"""The application factory: routes under /api, error handlers, limits, CORS, the dashboard at /."""
+
+from __future__ import annotations
+
+from contextlib import asynccontextmanager
+
+from fastapi import FastAPI
+from fastapi.middleware.cors import CORSMiddleware
+
+from .. import __version__
+from . import errors
+from .cache import ResultCache
+from .frontend import mount_frontend
+from .limits import BodyLimit
+from .pool import WorkerPool
+from .routes import api_router
+from .settings import Settings
+
+DESCRIPTION = ("Pathological gait from a five-link biped walking simulator (Ephanov & Hurmuzlu 2001): simulate a "
+               "gait with muscle weakness, normalise it to the gait cycle, compare it with human reference data.")
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    """A new application; its worker pool starts and stops with the application's lifespan."""
+    settings = settings or Settings()
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI):
+        pool = WorkerPool(settings.worker_count, settings.queue_size, settings.sim_timeout_s,
+                          preload=("pathogait.analysis", "pathogait.sweep"))
+        await pool.start()
+        app.state.pool = pool
+        try:
+            yield
+        finally:
+            await pool.close()
+
+    app = FastAPI(title="pathogait", version=__version__, description=DESCRIPTION, lifespan=lifespan)
+    app.state.settings = settings
+    app.state.cache = ResultCache(settings.cache_size)
+    errors.install(app)
+    app.include_router(api_router)
+    app.add_middleware(BodyLimit, max_bytes=settings.max_body_bytes)
+    if settings.cors_origins:
+        app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins, allow_methods=["GET", "POST"],
+                           allow_headers=["Content-Type"], expose_headers=["X-Pathogait-Cache", "Retry-After"])
+    mount_frontend(app, settings.frontend_path)
+    return app

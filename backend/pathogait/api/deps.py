@@ -1,0 +1,28 @@
+"""Dependencies of the routes: the settings, worker pool and cache held by the application."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import Depends, Request
+
+from .cache import ResultCache
+from .pool import WorkerPool
+from .settings import Settings
+
+
+def get_settings(request: Request) -> Settings:
+    return request.app.state.settings
+
+
+def get_pool(request: Request) -> WorkerPool:
+    return request.app.state.pool
+
+
+def get_cache(request: Request) -> ResultCache:
+    return request.app.state.cache
+
+
+SettingsDep = Annotated[Settings, Depends(get_settings)]
+PoolDep = Annotated[WorkerPool, Depends(get_pool)]
+CacheDep = Annotated[ResultCache, Depends(get_cache)]

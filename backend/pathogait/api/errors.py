@@ -1,0 +1,96 @@
+"""One JSON error body for every error, and the handlers that map exceptions to it.
+
+Shape (pinned by a test)::
+
+    {"ok": false, "status": 422, "error": "invalid_input", "message": "gait.speed: ...",
+     "errors": [{"field": "gait.speed", "message": "..."}]}
+
+``errors`` lists the offending fields (dotted paths into the body, or the query/path parameter's name);
+it is empty for errors that concern no field.
+"""
+
+from __future__ import annotations
+
+import logging
+from http import HTTPStatus
+
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse
+from starlette.exceptions import HTTPException
+
+from ..errors import PathogaitError
+from .pool import PoolFull, WorkerDied
+
+log = logging.getLogger("pathogait.api")
+
+
+class FieldHTTPException(HTTPException):
+    """An HTTP error about one field (raised in the web layer only)."""
+
+    def __init__(self, status_code: int, field: str, message: str):
+        super().__init__(status_code, message)
+        self.field = field
+
+
+def error_response(status: int, message: str, errors: list[dict] = (), headers: dict | None = None,
+                   code: str | None = None) -> JSONResponse:
+    code = code or HTTPStatus(status).phrase.lower().replace(" ", "_").replace("-", "_")
+    body = {"ok": False, "status": status, "error": code, "message": message, "errors": list(errors)}
+    return JSONResponse(body, status_code=status, headers=headers)
+
+
+def field_errors(errors: list[dict], status: int = 422) -> JSONResponse:
+    """The error response naming each ``{"field", "message"}`` of ``errors``."""
+    message = "; ".join(f"{e['field']}: {e['message']}" for e in errors[:5])
+    return error_response(status, message, errors, code="invalid_input" if status == 422 else None)
+
+
+def _location(loc: tuple) -> str:
+    """``("body", "gait", "speed")`` → ``gait.speed``; a query or path parameter keeps its name."""
+    parts = [str(p) for p in loc[1:]] if loc and loc[0] in ("body", "query", "path", "header") else list(map(str, loc))
+    return ".".join(parts) or (str(loc[0]) if loc else "body")
+
+
+def _validation(request: Request, exc: RequestValidationError) -> JSONResponse:
+    errors = []
+    for e in exc.errors():
+        message = e["msg"].removeprefix("Value error, ")
+        if e["type"] == "json_invalid":
+            errors.append({"field": "body", "message": f"invalid JSON: {e.get('ctx', {}).get('error', message)}"})
+        else:
+            errors.append({"field": _location(tuple(e["loc"])), "message": message})
+    return field_errors(errors)
+
+
+def _core(request: Request, exc: PathogaitError) -> JSONResponse:
+    return field_errors([{"field": exc.field, "message": exc.detail}])
+
+
+def _http(request: Request, exc: HTTPException) -> JSONResponse:
+    if isinstance(exc, FieldHTTPException):
+        return field_errors([{"field": exc.field, "message": exc.detail}], exc.status_code)
+    return error_response(exc.status_code, str(exc.detail), headers=getattr(exc, "headers", None))
+
+
+def _unavailable(request: Request, exc: Exception) -> JSONResponse:
+    retry = str(request.app.state.settings.retry_after_s)
+    code = "overloaded" if isinstance(exc, PoolFull) else "worker_died"
+    text = ("every simulation worker is busy and the queue is full; retry later" if isinstance(exc, PoolFull)
+            else f"the simulation worker died ({exc}); it was replaced, retry")
+    return error_response(503, text, headers={"Retry-After": retry}, code=code)
+
+
+def _internal(request: Request, exc: Exception) -> JSONResponse:
+    log.error("internal error on %s %s: %s", request.method, request.url.path, exc, exc_info=exc)
+    return error_response(500, "internal server error", code="internal_error")
+
+
+def install(app: FastAPI) -> None:
+    """Register the handlers on ``app``."""
+    app.add_exception_handler(RequestValidationError, _validation)
+    app.add_exception_handler(PathogaitError, _core)
+    app.add_exception_handler(HTTPException, _http)
+    app.add_exception_handler(PoolFull, _unavailable)
+    app.add_exception_handler(WorkerDied, _unavailable)
+    app.add_exception_handler(Exception, _internal)

@@ -1,0 +1,32 @@
+"""CSV export of a simulation's gait cycle: one row per percent of the cycle, one column per leg and curve."""
+
+from __future__ import annotations
+
+import csv
+import io
+
+from ..gaitcycle import ANGLES, MOMENTS
+
+
+def cycle_columns(out: dict) -> dict[str, list]:
+    """``percent`` then ``<side>_<curve>`` for both legs, and ``normal_<side>_<curve>`` for the model's normal
+    gait when it has a cycle; empty if the simulation has no gait cycle (it fell before completing one)."""
+    cycle = out.get("cycle")
+    if cycle is None:
+        return {}
+    columns = {"percent": cycle["percent"]}
+    groups = [("", cycle["legs"])] + ([("normal_", cycle["normal"])] if cycle["normal"] else [])
+    for prefix, legs in groups:
+        for side, curves in legs.items():
+            columns.update({f"{prefix}{side}_{key}": curves[key] for key in ANGLES + MOMENTS})
+    return columns
+
+
+def cycle_csv(out: dict) -> str:
+    """The columns of :func:`cycle_columns` as CSV text (only the header ``percent`` without a cycle)."""
+    columns = cycle_columns(out) or {"percent": []}
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(columns)
+    writer.writerows(zip(*columns.values()))
+    return buffer.getvalue()

@@ -1,0 +1,9 @@
+"""The API's routes, one module per resource, gathered under ``/api``."""
+
+from fastapi import APIRouter
+
+from . import meta, simulate, sweep
+
+api_router = APIRouter(prefix="/api")
+for module in (meta, simulate, sweep):
+    api_router.include_router(module.router)

@@ -1,0 +1,37 @@
+"""POST /api/simulate: one analysis, as JSON or as the gait cycle in CSV; cached."""
+
+from __future__ import annotations
+
+import json
+from typing import Literal
+
+from fastapi import APIRouter, Query, Response
+
+from .. import runs
+from ..deps import CacheDep, PoolDep, SettingsDep
+from ..export import cycle_csv
+from ..schemas.requests import SimulateIn
+from ..schemas.responses import ErrorOut, SimulateOut
+
+router = APIRouter(tags=["simulation"])
+CACHE_HEADER = "X-Pathogait-Cache"
+ERRORS = {422: {"model": ErrorOut}, 503: {"model": ErrorOut, "description": "overloaded (see Retry-After)"}}
+
+
+@router.post("/simulate", response_model=SimulateOut, responses={
+    **ERRORS, 200: {"content": {"text/csv": {}}, "description": "the analysis (JSON), or its gait cycle (CSV)"}})
+async def simulate(pool: PoolDep, cache: CacheDep, settings: SettingsDep, body: SimulateIn | None = None,
+                   format: Literal["json", "csv"] = Query("json", description="json: the analysis; csv: its cycle")
+                   ) -> Response:
+    """Simulate a gait (normal if the body is empty), normalise, compare; a fall is a 200 with status fell."""
+    request = (body or SimulateIn()).to_core()
+    await runs.check_reference(request, settings.data_dir)
+    key = runs.cache_key("simulate", request.canonical())
+    (content, _), hit = await cache.get_or_compute(
+        key, lambda: runs.analysis(pool, request, settings.data_dir), keep=lambda value: value[1])
+    headers = {CACHE_HEADER: "hit" if hit else "miss"}
+    if format == "csv":
+        out = json.loads(content)
+        headers["X-Pathogait-Status"] = out["status"]
+        return Response(cycle_csv(out), media_type="text/csv", headers=headers)
+    return Response(content, media_type="application/json", headers=headers)

@@ -1,0 +1,24 @@
+"""POST /api/sweep: a preset at several severities and its walkable threshold; cached."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter, Response
+
+from .. import runs
+from ..deps import CacheDep, PoolDep, SettingsDep
+from ..schemas.requests import SweepIn
+from ..schemas.responses import SweepOut
+from .simulate import CACHE_HEADER, ERRORS
+
+router = APIRouter(tags=["simulation"])
+
+
+@router.post("/sweep", response_model=SweepOut, responses=ERRORS)
+async def severity_sweep(body: SweepIn, pool: PoolDep, cache: CacheDep, settings: SettingsDep) -> Response:
+    """Status and summary metrics per severity, and the largest severity that still walks (bisected to 1 %)."""
+    base = body.to_core()
+    await runs.check_reference(base, settings.data_dir)
+    key = runs.cache_key("sweep", runs.sweep_input(base, body.severities))
+    (content, _), hit = await cache.get_or_compute(
+        key, lambda: runs.severity_sweep(pool, base, body.severities, settings.data_dir), keep=lambda v: v[1])
+    return Response(content, media_type="application/json", headers={CACHE_HEADER: "hit" if hit else "miss"})

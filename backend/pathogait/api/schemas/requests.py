@@ -1,0 +1,146 @@
+"""Request bodies: every field typed, ranged from the core's own limits, described with its unit.
+
+Models are strict (no "0.8" for 0.8, no true for 1), reject unknown fields and NaN/inf, and convert to the
+core's :class:`~pathogait.analysis.AnalysisRequest` with :meth:`SimulateIn.to_core`.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
+
+from ...analysis import AnalysisRequest
+from ...gaits import GAIT_RANGES, GaitParameters, StepLengthReading
+from ...pathology import ACTIONS, JOINTS, SIDES, MuscleModifier
+from ...presets import PRESETS
+from ...reference import HIP_OPTIONS
+
+#: SimulationOptions accepts 1..500 steps (tests pin the agreement).
+MAX_STEPS = 500
+#: One modifier per muscle group at most.
+MAX_CUSTOM = len(JOINTS) * len(ACTIONS) * len(SIDES)
+#: A sweep evaluates at most this many listed severities (then bisects).
+MAX_SEVERITIES = 21
+MAX_SEVERITY_PCT = max(p.max_severity_pct for p in PRESETS.values())
+
+_CORE = AnalysisRequest()
+_GAIT = GaitParameters()
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(strict=True, extra="forbid", allow_inf_nan=False)
+
+
+def _ranged(core_name: str, unit: str, description: str):
+    lo, hi = GAIT_RANGES[core_name]
+    return Field(getattr(_GAIT, core_name), ge=lo, le=hi, description=f"{description} ({unit})",
+                 json_schema_extra={"unit": unit})
+
+
+def check_severity(preset: str, severity: float) -> float:
+    """Reject a severity beyond the preset's own maximum (the schema bound is the largest of all presets)."""
+    limit = PRESETS[preset].max_severity_pct
+    if severity > limit:
+        raise ValueError(f"must be at most {limit:.1f} % for {preset}, got {severity:g}")
+    return severity
+
+
+class GaitIn(_Strict):
+    """The paper's gait parameters (§4.1 normal gait by default)."""
+
+    step_length: float = _ranged("step_length_m", "m", "step length SL, read as step_length_reading says")
+    speed: float = _ranged("speed_m_s", "m/s", "torso progression speed Vp")
+    clearance: float = _ranged("clearance_m", "m", "peak swing-tip height Hm")
+    knee_bias: float = _ranged("knee_bias_rad", "rad", "stance-knee bias σ, negative = hyperextension")
+    step_length_reading: Literal[tuple(r.value for r in StepLengthReading)] = Field(
+        _GAIT.step_length_reading.value,
+        description="foot_separation: SL is the distance between the feet at touchdown; printed: eq. 5 as printed")
+
+    def to_core(self) -> GaitParameters:
+        return GaitParameters(self.step_length, self.speed, self.clearance, self.knee_bias,
+                              StepLengthReading(self.step_length_reading))
+
+
+class ModifierIn(_Strict):
+    """Weakness and/or saturation of one muscle group; give strength, max_torque_nm or both."""
+
+    joint: Literal[JOINTS] = Field(description="joint of the muscle group")
+    action: Literal[ACTIONS] = Field(description="extensor or flexor")
+    side: Literal[SIDES] = Field(description="physical leg")
+    strength: float | None = Field(None, ge=0, le=1, description="fraction of the commanded torque kept (1)",
+                                   json_schema_extra={"unit": "1"})
+    max_torque_nm: float | None = Field(None, ge=0, description="cap on the torque magnitude (N m)",
+                                        json_schema_extra={"unit": "N m"})
+
+    @model_validator(mode="after")
+    def _changes_something(self):
+        if self.strength is None and self.max_torque_nm is None:
+            raise ValueError("give strength, max_torque_nm or both")
+        return self
+
+    def to_core(self) -> MuscleModifier:
+        strength = 1.0 if self.strength is None else self.strength
+        return MuscleModifier(self.joint, self.action, self.side, strength, self.max_torque_nm)
+
+
+class PathologyIn(_Strict):
+    """A preset at a severity, plus custom muscle modifiers."""
+
+    preset: Literal[tuple(PRESETS)] = Field(_CORE.preset, description="pathology preset (GET /api/presets)")
+    severity: float = Field(_CORE.severity_pct, ge=0, le=MAX_SEVERITY_PCT,
+                            description="0 = normal, 100 = the paper's case, up to the preset's max_severity_pct (%)",
+                            json_schema_extra={"unit": "%"})
+    side: Literal[SIDES] = Field(_CORE.side, description="affected leg of a one-sided preset; leg of the cycle")
+    custom: list[ModifierIn] = Field(default_factory=list, max_length=MAX_CUSTOM,
+                                     description="extra muscle modifiers, applied after the preset's")
+
+    @field_validator("severity")
+    @classmethod
+    def _within_preset(cls, severity: float, info: ValidationInfo) -> float:
+        return check_severity(info.data["preset"], severity) if "preset" in info.data else severity
+
+
+class _Common(_Strict):
+    gait: GaitIn = Field(default_factory=GaitIn)
+    reference: str = Field(_CORE.reference, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.-]+$",
+                           description="human reference dataset id (GET /api/references)")
+    hip: Literal[HIP_OPTIONS] = Field(_CORE.hip, description="compare the hip as flexion or thigh inclination "
+                                                             "(thigh_inclination: adults only)")
+    max_steps: int = Field(_CORE.max_steps, ge=1, le=MAX_STEPS, description="steps to simulate at most")
+
+
+class SimulateIn(_Common):
+    """POST /api/simulate: every part optional; an empty body is the normal gait."""
+
+    pathology: PathologyIn = Field(default_factory=PathologyIn)
+
+    def to_core(self) -> AnalysisRequest:
+        p = self.pathology
+        return AnalysisRequest(gait=self.gait.to_core(), preset=p.preset, severity_pct=p.severity, side=p.side,
+                               custom=tuple(m.to_core() for m in p.custom), reference=self.reference,
+                               hip=self.hip, max_steps=self.max_steps)
+
+
+class SweepIn(_Common):
+    """POST /api/sweep: one preset at several severities, and the walkable threshold."""
+
+    preset: Literal[tuple(PRESETS)] = Field(description="pathology preset (GET /api/presets)")
+    side: Literal[SIDES] = Field(_CORE.side, description="affected leg of a one-sided preset; leg of the cycle")
+    severities: list[Annotated[float, Field(ge=0, le=MAX_SEVERITY_PCT)]] = Field(
+        min_length=1, max_length=MAX_SEVERITIES,
+                                    description="severities to evaluate (%), each within the preset's range",
+                                    json_schema_extra={"unit": "%"})
+
+    @field_validator("severities")
+    @classmethod
+    def _within_preset(cls, severities: list[float], info: ValidationInfo) -> list[float]:
+        for value in severities:
+            if "preset" in info.data:
+                check_severity(info.data["preset"], value)
+        return sorted(set(severities))
+
+    def to_core(self) -> AnalysisRequest:
+        """The common request; the sweep sets each severity."""
+        return AnalysisRequest(gait=self.gait.to_core(), preset=self.preset, side=self.side,
+                               reference=self.reference, hip=self.hip, max_steps=self.max_steps)

@@ -1,0 +1,68 @@
+"""Behaviour under load, with real worker processes: overload (503), wall-clock limit, a worker dying."""
+
+from __future__ import annotations
+
+import os
+import time
+
+from pathogait.api.pool import WorkerPool
+
+FALLS = {"gait": {"clearance": 0.0, "speed": 0.5}}
+
+
+async def _occupy(pool: WorkerPool, seconds: float):
+    async with pool.admission():
+        await pool.run(time.sleep, seconds)
+
+
+def test_a_full_pool_answers_503_with_retry_after(make_client):
+    with make_client(workers=1, queue_size=0, retry_after_s=7) as c:
+        assert c.post("/api/simulate", json=FALLS).status_code == 200  # the worker is up
+        busy = c.portal.start_task_soon(_occupy, c.app.state.pool, 2.0)
+        while c.get("/api/health").json()["busy"] == 0:
+            time.sleep(0.01)
+        r = c.post("/api/simulate", json={**FALLS, "max_steps": 2})
+        assert r.status_code == 503 and r.headers["retry-after"] == "7"
+        assert r.json()["error"] == "overloaded" and r.json()["ok"] is False
+        assert c.post("/api/simulate", json=FALLS).headers["x-pathogait-cache"] == "hit"  # the cache still answers
+        busy.result(timeout=10)
+        assert c.post("/api/simulate", json={**FALLS, "max_steps": 2}).status_code == 200
+
+
+def test_a_simulation_past_the_limit_reports_timeout_and_is_not_cached(make_client, monkeypatch):
+    with make_client(sim_timeout_s=0.5) as c:
+        assert c.post("/api/simulate", json=FALLS).status_code == 200  # the worker is up
+        pool = c.app.state.pool
+        real_run = pool.run
+
+        async def stuck(func, *args):  # a simulation that would take 30 s, whatever the engine's speed
+            return await real_run(time.sleep, 30)
+
+        monkeypatch.setattr(pool, "run", stuck)
+        slow = {"max_steps": 1}
+        began = time.monotonic()
+        r = c.post("/api/simulate", json=slow)
+        assert r.status_code == 200 and r.json()["status"] == "timeout" and time.monotonic() - began < 5
+        assert "0.5 s limit" in r.json()["message"]
+        assert r.json()["input"]["max_steps"] == 1 and r.json()["cycle"] is None
+        health = c.get("/api/health").json()
+        assert health["workers_replaced"] == 1 and health["cache_entries"] == 1
+        assert c.post("/api/simulate?format=csv", json=slow).headers["x-pathogait-status"] == "timeout"
+        monkeypatch.setattr(pool, "run", real_run)
+        assert c.post("/api/simulate", json={**FALLS, "max_steps": 2}).json()["status"] == "fell"  # replacement
+
+
+def test_a_worker_that_dies_fails_its_request_cleanly_and_is_replaced(make_client, monkeypatch):
+    with make_client() as c:
+        pool = c.app.state.pool
+        real_run = pool.run
+
+        async def crash(func, *args):
+            return await real_run(os._exit, 9)
+
+        monkeypatch.setattr(pool, "run", crash)
+        r = c.post("/api/simulate", json=FALLS)
+        assert r.status_code == 503 and r.json()["error"] == "worker_died" and "retry-after" in r.headers
+        monkeypatch.setattr(pool, "run", real_run)
+        assert c.post("/api/simulate", json=FALLS).json()["status"] == "fell"
+        assert c.get("/api/health").json()["workers_replaced"] == 1

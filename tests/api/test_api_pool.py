@@ -1,0 +1,80 @@
+"""The worker pool on its own: results, core errors, crashes, timeouts, admission (stdlib functions as work)."""
+
+from __future__ import annotations
+
+import asyncio
+import math
+import os
+import time
+
+import pytest
+
+from pathogait.api.pool import CallTimeout, PoolFull, WorkerDied, WorkerError, WorkerPool
+from pathogait.errors import PathogaitError
+from pathogait.gaits import GaitParameters
+
+
+async def _with_pool(body, size=1, queue_size=0, timeout_s=30.0):
+    pool = WorkerPool(size, queue_size, timeout_s)
+    await pool.start()
+    try:
+        return await body(pool)
+    finally:
+        await pool.close()
+
+
+def test_runs_calls_in_other_processes_and_reraises_core_errors():
+    async def body(pool):
+        assert await pool.run(math.hypot, 3.0, 4.0) == 5.0
+        assert await pool.run(os.getpid) != os.getpid()
+        with pytest.raises(PathogaitError) as info:
+            await pool.run(GaitParameters, 5.0)
+        assert info.value.field == "step_length_m"
+        with pytest.raises(WorkerError, match="ZeroDivisionError"):
+            await pool.run(divmod, 1, 0)
+        return pool.replaced
+
+    assert asyncio.run(_with_pool(body)) == 0  # errors leave the worker alive
+
+
+def test_a_dying_worker_fails_its_call_and_is_replaced():
+    async def body(pool):
+        first = await pool.run(os.getpid)
+        with pytest.raises(WorkerDied, match="exit code 3"):
+            await pool.run(os._exit, 3)
+        second = await pool.run(os.getpid)
+        assert second != first and pool.replaced == 1
+
+    asyncio.run(_with_pool(body))
+
+
+def test_a_call_past_the_limit_is_stopped_and_its_worker_replaced():
+    async def body(pool):
+        await pool.run(os.getpid)  # started
+        began = time.monotonic()
+        with pytest.raises(CallTimeout, match="0.5 s limit"):
+            await pool.run(time.sleep, 30)
+        assert time.monotonic() - began < 5
+        assert await pool.run(abs, -2) == 2 and pool.replaced == 1
+
+    asyncio.run(_with_pool(body, timeout_s=0.5))
+
+
+def test_admission_is_bounded_by_workers_plus_queue():
+    async def body(pool):
+        async def slow():
+            async with pool.admission():
+                return await pool.run(time.sleep, 0.5)
+
+        tasks = [asyncio.create_task(slow()) for _ in range(3)]  # 2 workers + 1 queued
+        await asyncio.sleep(0)
+        assert pool.admitted == 3
+        with pytest.raises(PoolFull):
+            async with pool.admission():
+                pass
+        await asyncio.gather(*tasks)
+        assert pool.admitted == 0
+        async with pool.admission():
+            assert pool.admitted == 1
+
+    asyncio.run(_with_pool(body, size=2, queue_size=1))

@@ -1,0 +1,60 @@
+"""POST /api/sweep: points per severity, the bisected threshold through the pool, cache, timeouts."""
+
+from __future__ import annotations
+
+import time
+
+from pathogait import sweep
+
+FALLS = {"clearance": 0.0, "speed": 0.5}
+
+
+def test_a_real_sweep_of_a_gait_that_cannot_walk(client):
+    r = client.post("/api/sweep", json={"preset": "myelodysplasia", "side": "left", "severities": [100, 50],
+                                        "gait": FALLS, "max_steps": 2})
+    assert r.status_code == 200 and r.headers["x-pathogait-cache"] == "miss"
+    body = r.json()
+    assert [p["severity_pct"] for p in body["points"]] == [50, 100]
+    assert all(p["status"] == "fell" and not p["walking"] for p in body["points"])
+    assert body["threshold"]["walkable_up_to_pct"] is None and body["threshold"]["fails_at_pct"] == 0
+    assert body["input"]["severities"] == [50, 100] and body["input"]["side"] == "left"
+    assert "severity_pct" not in body["input"]
+    again = client.post("/api/sweep", json={"preset": "myelodysplasia", "side": "left", "severities": [50, 100, 50],
+                                            "gait": FALLS, "max_steps": 2})
+    assert again.headers["x-pathogait-cache"] == "hit" and again.content == r.content
+
+
+def _stand_in(threshold):
+    async def run(func, request, data_dir):
+        assert func is sweep.evaluate_point
+        walking = request.severity_pct < threshold
+        return {"severity_pct": request.severity_pct, "status": "walking-converged" if walking else "fell",
+                "message": "", "walking": walking, "sagittal_gps_deg": None, "effort_abs_impulse_nms": None,
+                "step_time_s": None}
+    return run
+
+
+def test_the_threshold_is_bisected_through_the_pool(client, monkeypatch):
+    monkeypatch.setattr(client.app.state.pool, "run", _stand_in(42.0))
+    r = client.post("/api/sweep", json={"preset": "myelodysplasia", "severities": [0, 25, 50, 75, 100]})
+    t = r.json()["threshold"]
+    assert r.status_code == 200 and t["walkable_up_to_pct"] < 42 <= t["fails_at_pct"]
+    assert t["fails_at_pct"] - t["walkable_up_to_pct"] <= t["tolerance_pct"] == 1 and t["monotone"]
+
+
+def test_a_point_past_the_limit_is_a_timeout_and_the_sweep_is_not_cached(make_client, monkeypatch):
+    with make_client(workers=2, sim_timeout_s=0.3) as c:
+        pool = c.app.state.pool
+        real_run, fake = pool.run, _stand_in(60.0)
+
+        async def run(func, request, data_dir):
+            if request.severity_pct == 100:
+                return await real_run(time.sleep, 10)
+            return await fake(func, request, data_dir)
+
+        monkeypatch.setattr(pool, "run", run)
+        body = {"preset": "poliomyelitis", "severities": [0, 100]}
+        out = c.post("/api/sweep", json=body).json()
+        assert [p["status"] for p in out["points"]] == ["walking-converged", "timeout"]
+        assert out["threshold"]["walkable_up_to_pct"] < 60 <= out["threshold"]["fails_at_pct"]
+        assert c.post("/api/sweep", json=body).headers["x-pathogait-cache"] == "miss"
