@@ -1,6 +1,6 @@
 """Analyses and sweeps through the worker pool: admission, wall-clock limit, JSON bodies ready to cache.
 
-Each runner returns ``(body, cacheable)``: the encoded JSON body, and False when it reports a timeout (which
+Each runner first checks the reference (a cached result needs no check), then returns ``(body, cacheable)``: the encoded JSON body, and False when it reports a timeout (which
 depends on the load, not on the request).
 """
 
@@ -41,6 +41,7 @@ def timeout_result(request: AnalysisRequest, exc: CallTimeout) -> dict:
 
 
 async def analysis(pool: WorkerPool, request: AnalysisRequest, data_dir) -> tuple[bytes, bool]:
+    await check_reference(request, data_dir)
     async with pool.admission():
         try:
             return await pool.run(jobs.simulate_json, request, data_dir), True
@@ -66,6 +67,7 @@ async def severity_sweep(pool: WorkerPool, base: AnalysisRequest, severities: li
     def evaluate(requests: list[AnalysisRequest]) -> list[dict]:
         return asyncio.run_coroutine_threadsafe(batch(requests), loop).result()
 
+    await check_reference(base, data_dir)
     async with pool.admission():
         out = await run_in_threadpool(sweep.sweep, base, severities, data_dir=data_dir, evaluate=evaluate)
     statuses = [p["status"] for p in out["points"] + out["threshold"]["probes"]]

@@ -25,7 +25,6 @@ async def simulate(pool: PoolDep, cache: CacheDep, settings: SettingsDep, body: 
                    ) -> Response:
     """Simulate a gait (normal if the body is empty), normalise, compare; a fall is a 200 with status fell."""
     request = (body or SimulateIn()).to_core()
-    await runs.check_reference(request, settings.data_dir)
     key = runs.cache_key("simulate", request.canonical())
     (content, _), hit = await cache.get_or_compute(
         key, lambda: runs.analysis(pool, request, settings.data_dir), keep=lambda value: value[1])

@@ -17,7 +17,6 @@ router = APIRouter(tags=["simulation"])
 async def severity_sweep(body: SweepIn, pool: PoolDep, cache: CacheDep, settings: SettingsDep) -> Response:
     """Status and summary metrics per severity, and the largest severity that still walks (bisected to 1 %)."""
     base = body.to_core()
-    await runs.check_reference(base, settings.data_dir)
     key = runs.cache_key("sweep", runs.sweep_input(base, body.severities))
     (content, _), hit = await cache.get_or_compute(
         key, lambda: runs.severity_sweep(pool, base, body.severities, settings.data_dir), keep=lambda v: v[1])

@@ -1,0 +1,114 @@
+"""Latency and throughput of POST /api/simulate: N concurrent clients for T seconds, uncached then cached.
+
+    python benchmarks/bench_api.py [--clients 4] [--seconds 10] [--workers 2] [--max-steps 3] [--url URL]
+
+Starts `pathogait serve` on a free loopback port (or uses --url, which must be loopback), then runs two phases:
+*uncached* (every request a new gait speed, so every one simulates) and *cached* (one request repeated after a
+warm-up). Prints the command, then per phase: requests, errors (non-200), throughput (requests/s) and the
+p50/p95/p99 latency (ms). Bounded: at most 64 clients and 300 s per phase.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import itertools
+import os
+import shlex
+import signal
+import socket
+import subprocess
+import sys
+import time
+from urllib.parse import urlparse
+
+import httpx
+import numpy as np
+
+LOOPBACK = {"127.0.0.1", "::1", "localhost"}
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def start_server(workers: int) -> tuple[subprocess.Popen, str]:
+    port = _free_port()
+    process = subprocess.Popen([sys.executable, "-m", "pathogait.cli", "serve", "--host", "127.0.0.1", "--port",
+                                str(port), "--workers", str(workers)], stdout=subprocess.DEVNULL,
+                               stderr=subprocess.DEVNULL, env={**os.environ, "PATHOGAIT_QUEUE_SIZE": "64"})
+    url = f"http://127.0.0.1:{port}"
+    for _ in range(600):
+        try:
+            if httpx.get(url + "/api/health", timeout=1).status_code == 200:
+                return process, url
+        except httpx.TransportError:
+            time.sleep(0.1)
+    process.kill()
+    raise SystemExit("the server did not start")
+
+
+async def phase(url: str, clients: int, seconds: float, body_of) -> dict:
+    """``clients`` loops posting ``body_of(i)`` until ``seconds`` have passed; latencies in ms."""
+    latencies: list[float] = []
+    errors = 0
+    counter = itertools.count()
+    deadline = time.perf_counter() + seconds
+
+    async def client(http: httpx.AsyncClient):
+        nonlocal errors
+        while time.perf_counter() < deadline:
+            began = time.perf_counter()
+            try:
+                r = await http.post(url + "/api/simulate", json=body_of(next(counter)))
+                ok = r.status_code == 200
+            except httpx.HTTPError:
+                ok = False
+            latencies.append(1000 * (time.perf_counter() - began))
+            errors += not ok
+
+    began = time.perf_counter()
+    async with httpx.AsyncClient(timeout=600) as http:
+        await asyncio.gather(*(client(http) for _ in range(clients)))
+    elapsed = time.perf_counter() - began
+    p50, p95, p99 = np.percentile(latencies, [50, 95, 99]) if latencies else (float("nan"),) * 3
+    return {"requests": len(latencies), "errors": errors, "throughput": len(latencies) / elapsed,
+            "p50": p50, "p95": p95, "p99": p99}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--clients", type=int, default=4)
+    parser.add_argument("--seconds", type=float, default=10.0)
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="server's worker processes")
+    parser.add_argument("--max-steps", type=int, default=3, help="steps per simulation")
+    parser.add_argument("--url", help="a running server on loopback (default: start one)")
+    args = parser.parse_args(argv)
+    if not 1 <= args.clients <= 64 or not 0 < args.seconds <= 300:
+        parser.error("--clients must be in 1..64 and --seconds in (0, 300]")
+    if args.url and urlparse(args.url).hostname not in LOOPBACK:
+        parser.error("--url must be a loopback address")
+    print("command:", shlex.join([sys.executable, *sys.argv]))
+    process, url = (None, args.url.rstrip("/")) if args.url else start_server(args.workers)
+    try:
+        base = {"max_steps": args.max_steps}
+        uncached = asyncio.run(phase(url, args.clients, args.seconds,
+                                     lambda i: {**base, "gait": {"speed": 1.3 + (i % 100_000) * 1e-6}}))
+        httpx.post(url + "/api/simulate", json=base, timeout=600)  # warm the cache
+        cached = asyncio.run(phase(url, args.clients, args.seconds, lambda i: base))
+    finally:
+        if process is not None:
+            process.send_signal(signal.SIGINT)
+            process.wait(timeout=30)
+    print(f"server {url}, {args.clients} clients, {args.seconds:g} s per phase, max_steps {args.max_steps}")
+    print(f"{'phase':9s} {'requests':>8s} {'errors':>6s} {'req/s':>8s} {'p50 ms':>9s} {'p95 ms':>9s} {'p99 ms':>9s}")
+    for name, r in (("uncached", uncached), ("cached", cached)):
+        print(f"{name:9s} {r['requests']:8d} {r['errors']:6d} {r['throughput']:8.2f} {r['p50']:9.1f} "
+              f"{r['p95']:9.1f} {r['p99']:9.1f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
