@@ -42,7 +42,8 @@ def test_a_model_that_walks_at_every_listed_severity_is_probed_at_the_preset_lim
 def test_a_model_that_does_not_walk_at_all_has_no_walkable_severity():
     out = sweep(POLIO, [60, 80], evaluate=stand_in(-1, []))
     t = out["threshold"]
-    assert t["walkable_up_to_pct"] is None and t["fails_at_pct"] == 0 and [p["severity_pct"] for p in t["probes"]] == [0]
+    assert t["walkable_up_to_pct"] is None and t["fails_at_pct"] == 0
+    assert [p["severity_pct"] for p in t["probes"]] == [0]
 
 
 def test_a_sweep_that_walks_again_above_a_failure_is_flagged_not_monotone():

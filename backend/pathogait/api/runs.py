@@ -1,7 +1,7 @@
 """Analyses and sweeps through the worker pool: admission, wall-clock limit, JSON bodies ready to cache.
 
-Each runner first checks the reference (a cached result needs no check), then returns ``(body, cacheable)``: the encoded JSON body, and False when it reports a timeout (which
-depends on the load, not on the request).
+Each runner first checks the reference (a cached result needs no check), then returns ``(body, cacheable)``:
+the encoded JSON body, and False when it reports a timeout (which depends on the load, not on the request).
 """
 
 from __future__ import annotations
