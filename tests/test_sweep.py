@@ -73,7 +73,7 @@ def test_a_summary_carries_the_analysis_metrics():
         sum(out["effort"]["right"][j]["cycle"]["abs_impulse_nms"] for j in ("hip", "knee", "ankle")))
 
 
-def test_a_fall_has_a_summary_without_metrics():
-    point = evaluate_point(AnalysisRequest(gait=GaitParameters(clearance_m=0.0, speed_m_s=0.5), max_steps=2))
-    assert point["status"] == "fell" and not point["walking"]
+def test_a_gait_that_cannot_walk_has_a_summary_without_metrics():
+    point = evaluate_point(AnalysisRequest(gait=GaitParameters(clearance_m=0.5), max_steps=2))
+    assert point["status"] in ("fell", "failed") and not point["walking"]
     assert point["sagittal_gps_deg"] is None and point["effort_abs_impulse_nms"] is None

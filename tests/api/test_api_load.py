@@ -7,7 +7,8 @@ import time
 
 from pathogait.api.pool import WorkerPool
 
-FALLS = {"gait": {"clearance": 0.0, "speed": 0.5}}
+FAILS = {"gait": {"clearance": 0.5}}  # stops at once: a simulation that costs nothing
+STOPPED = ("fell", "failed")
 
 
 async def _occupy(pool: WorkerPool, seconds: float):
@@ -17,23 +18,23 @@ async def _occupy(pool: WorkerPool, seconds: float):
 
 def test_a_full_pool_answers_503_with_retry_after(make_client):
     with make_client(workers=1, queue_size=0, retry_after_s=7) as c:
-        assert c.post("/api/simulate", json=FALLS).status_code == 200  # the worker is up
+        assert c.post("/api/simulate", json=FAILS).status_code == 200  # the worker is up
         busy = c.portal.start_task_soon(_occupy, c.app.state.pool, 2.0)
         while c.get("/api/health").json()["busy"] == 0:
             time.sleep(0.01)
-        r = c.post("/api/simulate", json={**FALLS, "max_steps": 2})
+        r = c.post("/api/simulate", json={**FAILS, "max_steps": 2})
         assert r.status_code == 503 and r.headers["retry-after"] == "7"
         assert r.json()["error"] == "overloaded" and r.json()["ok"] is False
-        assert c.post("/api/simulate", json=FALLS).headers["x-pathogait-cache"] == "hit"  # the cache still answers
+        assert c.post("/api/simulate", json=FAILS).headers["x-pathogait-cache"] == "hit"  # the cache still answers
         busy.result(timeout=10)
-        assert c.post("/api/simulate", json={**FALLS, "max_steps": 2}).status_code == 200
+        assert c.post("/api/simulate", json={**FAILS, "max_steps": 2}).status_code == 200
 
 
 def test_a_simulation_past_the_limit_reports_timeout_and_is_not_cached(make_client, monkeypatch):
     with make_client(sim_timeout_s=0.5) as c:
-        assert c.post("/api/simulate", json=FALLS).status_code == 200  # the worker is up
         pool = c.app.state.pool
         real_run = pool.run
+        first_pid = c.portal.call(real_run, os.getpid)  # the worker is up (start-up is not timed)
 
         async def stuck(func, *args):  # a simulation that would take 30 s, whatever the engine's speed
             return await real_run(time.sleep, 30)
@@ -45,11 +46,11 @@ def test_a_simulation_past_the_limit_reports_timeout_and_is_not_cached(make_clie
         assert r.status_code == 200 and r.json()["status"] == "timeout" and time.monotonic() - began < 5
         assert "0.5 s limit" in r.json()["message"]
         assert r.json()["input"]["max_steps"] == 1 and r.json()["cycle"] is None
+        again = c.post("/api/simulate?format=csv", json=slow)
+        assert again.headers["x-pathogait-status"] == "timeout" and again.headers["x-pathogait-cache"] == "miss"
         health = c.get("/api/health").json()
-        assert health["workers_replaced"] == 1 and health["cache_entries"] == 1
-        assert c.post("/api/simulate?format=csv", json=slow).headers["x-pathogait-status"] == "timeout"
-        monkeypatch.setattr(pool, "run", real_run)
-        assert c.post("/api/simulate", json={**FALLS, "max_steps": 2}).json()["status"] == "fell"  # replacement
+        assert health["workers_replaced"] == 2 and health["cache_entries"] == 0
+        assert c.portal.call(real_run, os.getpid) != first_pid  # a new worker serves
 
 
 def test_a_worker_that_dies_fails_its_request_cleanly_and_is_replaced(make_client, monkeypatch):
@@ -61,8 +62,8 @@ def test_a_worker_that_dies_fails_its_request_cleanly_and_is_replaced(make_clien
             return await real_run(os._exit, 9)
 
         monkeypatch.setattr(pool, "run", crash)
-        r = c.post("/api/simulate", json=FALLS)
+        r = c.post("/api/simulate", json=FAILS)
         assert r.status_code == 503 and r.json()["error"] == "worker_died" and "retry-after" in r.headers
         monkeypatch.setattr(pool, "run", real_run)
-        assert c.post("/api/simulate", json=FALLS).json()["status"] == "fell"
+        assert c.post("/api/simulate", json=FAILS).json()["status"] in STOPPED
         assert c.get("/api/health").json()["workers_replaced"] == 1

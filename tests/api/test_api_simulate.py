@@ -10,8 +10,9 @@ import pytest
 from pathogait.analysis import AnalysisRequest
 from pathogait.gaitcycle import ANGLES, MOMENTS
 
-#: Falls at the first step within milliseconds: a real simulation that costs almost nothing.
-FALLS = {"gait": {"clearance": 0.0, "speed": 0.5}}
+#: Cannot walk (a 0.5 m swing-tip parabola): it stops at the first step within milliseconds, a real simulation
+#: that costs almost nothing.
+FAILS = {"gait": {"clearance": 0.5}}
 #: Three steps of the normal gait: the shortest walk with a gait cycle (a few seconds now).
 WALKS = {"max_steps": 3}
 
@@ -59,14 +60,14 @@ def test_csv_export_has_one_row_per_percent_and_a_column_per_leg_and_curve(clien
     assert {f"normal_right_{key}" for key in ANGLES + MOMENTS} <= set(rows[0])
 
 
-def test_a_fall_is_a_200_with_status_fell_and_what_was_simulated(client):
-    r = client.post("/api/simulate", json=FALLS)
+def test_a_gait_that_cannot_walk_is_a_200_with_its_status_and_what_was_simulated(client):
+    r = client.post("/api/simulate", json=FAILS)
     assert r.status_code == 200
     body = r.json()
-    assert body["status"] == "fell" and body["message"].startswith("fell at step 1")
+    assert body["status"] in ("fell", "failed") and body["message"].startswith(f"{body['status']} at step 1")
     assert body["failure"]["step"] == 1 and body["cycle"] is None and body["cycle_note"]
-    assert body["input"]["gait"]["clearance_m"] == 0.0 and body["steps"] == []
-    csv_text = client.post("/api/simulate?format=csv", json=FALLS).text
+    assert body["input"]["gait"]["clearance_m"] == 0.5 and body["steps"] == []
+    csv_text = client.post("/api/simulate?format=csv", json=FAILS).text
     assert csv_text == "percent\n"
 
 

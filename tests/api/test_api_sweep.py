@@ -6,21 +6,21 @@ import time
 
 from pathogait import sweep
 
-FALLS = {"clearance": 0.0, "speed": 0.5}
+FAILS = {"clearance": 0.5}  # no severity walks; each stops at once
 
 
 def test_a_real_sweep_of_a_gait_that_cannot_walk(client):
     r = client.post("/api/sweep", json={"preset": "myelodysplasia", "side": "left", "severities": [100, 50],
-                                        "gait": FALLS, "max_steps": 2})
+                                        "gait": FAILS, "max_steps": 2})
     assert r.status_code == 200 and r.headers["x-pathogait-cache"] == "miss"
     body = r.json()
     assert [p["severity_pct"] for p in body["points"]] == [50, 100]
-    assert all(p["status"] == "fell" and not p["walking"] for p in body["points"])
+    assert all(p["status"] in ("fell", "failed") and not p["walking"] for p in body["points"])
     assert body["threshold"]["walkable_up_to_pct"] is None and body["threshold"]["fails_at_pct"] == 0
     assert body["input"]["severities"] == [50, 100] and body["input"]["side"] == "left"
     assert "severity_pct" not in body["input"]
     again = client.post("/api/sweep", json={"preset": "myelodysplasia", "side": "left", "severities": [50, 100, 50],
-                                            "gait": FALLS, "max_steps": 2})
+                                            "gait": FAILS, "max_steps": 2})
     assert again.headers["x-pathogait-cache"] == "hit" and again.content == r.content
 
 

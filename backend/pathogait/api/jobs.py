@@ -7,6 +7,11 @@ import json
 from ..analysis import AnalysisRequest, analyse
 
 
+def encode(data) -> bytes:
+    """Compact JSON (no NaN) as bytes: a response body."""
+    return json.dumps(data, allow_nan=False, separators=(",", ":")).encode()
+
+
 def simulate_json(request: AnalysisRequest, data_dir) -> bytes:
-    """The analysis of ``request`` as a compact JSON body, encoded in the worker."""
-    return json.dumps(analyse(request, data_dir), allow_nan=False, separators=(",", ":")).encode()
+    """The analysis of ``request`` as a response body, encoded in the worker."""
+    return encode(analyse(request, data_dir))

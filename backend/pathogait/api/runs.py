@@ -15,12 +15,9 @@ from .. import sweep
 from ..analysis import AnalysisRequest
 from ..reference import load_reference
 from . import jobs
+from .jobs import encode
 from .pool import CallTimeout, WorkerPool
 from .schemas.responses import TIMEOUT
-
-
-def encode(data) -> bytes:
-    return json.dumps(data, allow_nan=False, separators=(",", ":")).encode()
 
 
 def cache_key(kind: str, canonical: dict) -> str:
