@@ -1,0 +1,147 @@
+// The control panel: presets and references from the API, the form read into and written from the state.
+
+import { CustomEditor } from "./custom-editor.js";
+import { $, el, fill } from "./dom.js";
+import { DEFAULTS, GAIT_FIELDS } from "./state.js";
+
+const CONDITION = { very_slow: "very slow", slow: "slow", free: "free speed", fast: "fast", very_fast: "very fast" };
+
+export class Controls {
+  /**
+   * @param {(what: "simulate"|"view", options: {immediate: boolean}) => void} onChange
+   */
+  constructor(onChange) {
+    this.onChange = onChange;
+    this.presets = new Map();
+    this.references = new Map();
+    this.custom = new CustomEditor(() => onChange("simulate", { immediate: true }));
+    this.buildGaitInputs();
+    this.bind();
+  }
+
+  buildGaitInputs() {
+    fill($("gait-inputs"), GAIT_FIELDS.map(([key, , label, unit, min, max, step]) => el("div", { class: "field" },
+      el("label", { for: `gait-${key}` }, `${label} (${unit})`),
+      el("input", { id: `gait-${key}`, type: "number", min, max, step, required: true, "data-gait": key }))));
+  }
+
+  bind() {
+    const simulate = (immediate) => () => this.valid() && this.onChange("simulate", { immediate });
+    $("preset").addEventListener("change", () => {
+      const preset = this.presets.get($("preset").value);
+      if (preset) $("severity").value = String(Math.min(preset.default_severity_pct ?? 100, preset.max_severity_pct));
+      this.describePreset();
+      simulate(true)();
+    });
+    $("severity").addEventListener("input", () => { this.showSeverity(); simulate(false)(); });
+    $("severity").addEventListener("change", simulate(true));
+    $("reference").addEventListener("change", () => { this.describeReference(); simulate(true)(); });
+    for (const id of ["side", "hip", "reading", "max-steps"]) $(id).addEventListener("change", simulate(true));
+    for (const input of $("gait-inputs").querySelectorAll("input")) input.addEventListener("change", simulate(true));
+    for (const id of ["phases", "other-leg", "heat-unit"]) {
+      $(id).addEventListener("change", () => this.onChange("view", { immediate: true }));
+    }
+  }
+
+  /** Fill the preset and reference selects from GET /api/presets and /api/references. */
+  setOptions(presets, references) {
+    for (const p of presets) this.presets.set(p.name, p);
+    fill($("preset"), presets.map((p) => el("option", { value: p.name }, p.title)));
+    for (const r of references) this.references.set(r.id, r);
+    const group = (name, label) => el("optgroup", { label }, references.filter((r) => r.group === name).map((r) =>
+      el("option", { value: r.id }, name === "children"
+        ? `Children, ${CONDITION[r.condition] || r.condition.replaceAll("_", " ")} (${r.title.match(/\(([^)]+)\)$/)?.[1] || r.id})`
+        : r.title)));
+    const groups = [...new Set(references.map((r) => r.group))];
+    fill($("reference"), groups.map((g) => group(g, g === "children" ? "Children, by walking speed" : "Adults")));
+  }
+
+  valid() {
+    const inputs = [...document.querySelectorAll("#controls input[type=number]")];
+    let ok = true;
+    for (const input of inputs) {
+      const good = input.checkValidity() && input.value !== "";
+      input.setAttribute("aria-invalid", String(!good));
+      ok &&= good;
+    }
+    $("form-error").textContent = ok ? "" : "Some inputs are out of range: fix the fields marked in red.";
+    return ok;
+  }
+
+  showSeverity() {
+    const preset = this.presets.get($("preset").value);
+    const value = Number($("severity").value);
+    $("severity-out").textContent = `${value} %`;
+    $("severity").setAttribute("aria-valuetext", `${value} percent${value === 100 ? ", the paper's case" : ""}`);
+    const normal = !preset || preset.name === "normal";
+    $("severity").disabled = normal;
+    $("severity-note").textContent = normal ? "No severity for the normal gait."
+      : `0 % = normal, 100 % = the paper's case, up to ${Math.floor(preset.max_severity_pct)} % (total loss).`;
+  }
+
+  describePreset() {
+    const preset = this.presets.get($("preset").value);
+    if (!preset) return;
+    $("severity").max = String(Math.floor(preset.max_severity_pct));
+    $("preset-description").textContent = preset.description;
+    $("preset-paper").textContent = `Ephanov & Hurmuzlu (2001) ${preset.paper_section}. At 100 %: ${preset.parameters}.`;
+    const oneSided = preset.affected_side === "one";
+    $("side-label").textContent = oneSided ? "Affected side" : "Leg shown";
+    $("side-note").textContent = oneSided ? "The weak leg; its gait cycle is plotted."
+      : "Both legs are affected alike; this leg's gait cycle is plotted.";
+    this.showSeverity();
+  }
+
+  describeReference() {
+    const ref = this.references.get($("reference").value);
+    const thigh = ref?.hip?.includes("thigh_inclination");
+    $("hip").disabled = !thigh;
+    if (!thigh) $("hip").value = "flexion";
+    $("reference-info").textContent = ref ? `${ref.population}; n = ${ref.n}.` : "";
+  }
+
+  /** The state the form shows (`base` supplies what the form does not hold). */
+  read(base) {
+    const gait = { ...base.gait, step_length_reading: $("reading").value };
+    for (const input of $("gait-inputs").querySelectorAll("input")) gait[input.dataset.gait] = Number(input.value);
+    return {
+      ...base,
+      preset: $("preset").value,
+      severity: Number($("severity").value),
+      side: $("side").value,
+      reference: $("reference").value,
+      hip: $("hip").value,
+      phases: $("phases").value,
+      otherLeg: $("other-leg").checked,
+      heatUnit: $("heat-unit").value,
+      gait,
+      maxSteps: Number($("max-steps").value),
+      custom: this.custom.get(),
+    };
+  }
+
+  /** Show `state` in the form (unknown preset or reference ids fall back to the first option). */
+  write(state) {
+    const pick = (id, value) => {
+      const node = $(id);
+      node.value = value;
+      if (node.value !== String(value) && node.options.length) node.selectedIndex = 0;
+    };
+    pick("preset", state.preset);
+    this.describePreset();
+    $("severity").value = String(state.severity);
+    pick("side", state.side);
+    pick("reference", state.reference);
+    pick("hip", state.hip);
+    this.describeReference();
+    pick("phases", state.phases);
+    pick("heat-unit", state.heatUnit);
+    $("other-leg").checked = state.otherLeg;
+    for (const input of $("gait-inputs").querySelectorAll("input")) input.value = String(state.gait[input.dataset.gait]);
+    pick("reading", state.gait.step_length_reading);
+    $("max-steps").value = String(state.maxSteps);
+    this.custom.set(state.custom);
+    this.showSeverity();
+    if (state.custom.length || JSON.stringify(state.gait) !== JSON.stringify(DEFAULTS.gait)) $("advanced").open = true;
+  }
+}

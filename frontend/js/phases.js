@@ -1,0 +1,75 @@
+// Rancho Los Amigos phases: shaded spans, labels and the stance/swing boundaries drawn on every cycle plot.
+
+import { STYLE, plotFontSize } from "./palette.js";
+
+export const PHASE_NAMES = {
+  IC: "initial contact",
+  LR: "loading response",
+  MSt: "mid stance",
+  TSt: "terminal stance",
+  PSw: "pre-swing",
+  ISw: "initial swing",
+  MSw: "mid swing",
+  TSw: "terminal swing",
+};
+
+/** The human standard (Perry) phases, used before any result has arrived. */
+export const STANDARD_PHASES = [
+  ["IC", 0, 2], ["LR", 2, 12], ["MSt", 12, 31], ["TSt", 31, 50],
+  ["PSw", 50, 62], ["ISw", 62, 75], ["MSw", 75, 87], ["TSw", 87, 100],
+].map(([name, start_pct, end_pct]) => ({ name, start_pct, end_pct }));
+export const HUMAN_TOE_OFF_PCT = 62;
+
+/** The phase list to draw: the human standard, or the model's own timing when asked and available. */
+export function phaseList(result, timing) {
+  const phases = result?.phases;
+  if (!phases) return STANDARD_PHASES;
+  return (timing === "model" ? phases.model : phases.standard) || STANDARD_PHASES;
+}
+
+/** The phase containing `percent`. */
+export function phaseAt(phases, percent) {
+  return phases.find((p) => percent >= p.start_pct && percent < p.end_pct) || phases[phases.length - 1];
+}
+
+function vline(x, style) {
+  return {
+    type: "line", xref: "x", yref: "paper", x0: x, x1: x, y0: 0, y1: 1, layer: "above",
+    line: { color: style.color, width: style.width, dash: style.dash },
+  };
+}
+
+/**
+ * Shapes and annotations of one cycle plot: alternate phases shaded, a label over each phase, and the
+ * toe-off (stance/swing boundary) of the reference (~62 %), of the model's normal gait and of the
+ * pathological gait.
+ */
+export function phaseDecorations(phases, toeOffs) {
+  const shapes = phases.map((p, i) => ({
+    type: "rect", xref: "x", yref: "paper", x0: p.start_pct, x1: p.end_pct, y0: 0, y1: 1, layer: "below",
+    fillcolor: i % 2 ? "rgba(0, 0, 0, 0.055)" : "rgba(0, 0, 0, 0)", line: { width: 0 },
+  }));
+  // A phase too short for its label (IC, ~2 %) is labelled just left of its start, in the margin.
+  const annotations = phases.map((p) => {
+    const narrow = p.end_pct - p.start_pct < 4;
+    return {
+      xref: "x", yref: "paper", x: narrow ? p.start_pct : (p.start_pct + p.end_pct) / 2, y: 1,
+      xanchor: narrow ? "right" : "center", yanchor: "bottom", showarrow: false, text: p.name,
+      font: { size: plotFontSize() - 2, color: "#333333" }, hovertext: PHASE_NAMES[p.name] || p.name, name: "phase-label",
+    };
+  });
+  const boundaries = [
+    { x: toeOffs.human ?? HUMAN_TOE_OFF_PCT, style: STYLE.humanToeOff, label: "TO human" },
+    { x: toeOffs.normal, style: { ...STYLE.normal, width: 1.5 }, label: "TO model" },
+    { x: toeOffs.pathological, style: { ...STYLE.pathological, width: 1.5, dash: "dashdot" }, label: "TO patho" },
+  ].filter((b) => Number.isFinite(b.x));
+  for (const [i, b] of boundaries.entries()) {
+    shapes.push(vline(b.x, b.style));
+    annotations.push({
+      xref: "x", yref: "paper", x: b.x, y: 0.02 + 0.09 * i, xanchor: "left", yanchor: "bottom",
+      showarrow: false, text: b.label, font: { size: plotFontSize() - 3, color: b.style.color },
+      bgcolor: "rgba(255, 255, 255, 0.75)", name: "toe-off-label",
+    });
+  }
+  return { shapes, annotations };
+}

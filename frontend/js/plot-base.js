@@ -1,0 +1,80 @@
+// Plotly plumbing shared by every plot: the common layout, the grey mean ± SD band, drawing and PNG export.
+
+import { STYLE, plotFontSize } from "./palette.js";
+
+export const PLOT_CONFIG = {
+  displaylogo: false,
+  responsive: true,
+  modeBarButtonsToRemove: ["lasso2d", "select2d", "autoScale2d"],
+  toImageButtonOptions: { format: "png", scale: 2 },
+};
+
+/** Layout of a plot over the gait cycle (0–100 %). */
+export function cycleLayout(yTitle, extra = {}) {
+  const size = plotFontSize();
+  return {
+    margin: { l: 58, r: 12, t: 26, b: 44 },
+    font: { family: "system-ui, -apple-system, 'Segoe UI', Roboto, sans-serif", size, color: "#222222" },
+    xaxis: { title: { text: "% gait cycle" }, range: [0, 100], dtick: 20, zeroline: false, fixedrange: false,
+      showgrid: true, gridcolor: "#E6E6E6" },
+    yaxis: { title: { text: yTitle }, zeroline: true, zerolinecolor: "#BBBBBB", gridcolor: "#E6E6E6" },
+    showlegend: false,
+    hovermode: "x unified",
+    plot_bgcolor: "#FFFFFF",
+    paper_bgcolor: "#FFFFFF",
+    ...extra,
+  };
+}
+
+/** Two traces drawing mean ± sd as a filled band (lower edge, then upper edge filled to it). */
+export function bandTraces(x, mean, sd, name) {
+  const edge = (sign) => mean.map((m, i) => (m === null || sd[i] === null ? null : m + sign * sd[i]));
+  const common = { x, type: "scatter", mode: "lines", line: { width: 0 }, hoverinfo: "skip", showlegend: false };
+  return [
+    { ...common, y: edge(-1), name: `${name} −1 SD`, meta: "band-lower" },
+    { ...common, y: edge(1), name: `${name} ±1 SD`, meta: "band", fill: "tonexty", fillcolor: STYLE.band.fill },
+  ];
+}
+
+/** A line trace with one of the fixed styles of palette.STYLE. */
+export function lineTrace(x, y, name, style, meta, hovertemplate = "%{y:.1f}") {
+  return {
+    x, y, name, meta, type: "scatter", mode: "lines",
+    line: { color: style.color, width: style.width, dash: style.dash },
+    hovertemplate: `${name}: ${hovertemplate}<extra></extra>`,
+  };
+}
+
+/** A centred note in an otherwise empty plot. */
+export function noteAnnotation(text) {
+  return {
+    xref: "paper", yref: "paper", x: 0.5, y: 0.5, showarrow: false, text, name: "note",
+    font: { size: plotFontSize() + 1, color: "#555555" }, bgcolor: "rgba(255, 255, 255, 0.85)",
+  };
+}
+
+/** Draw or update a plot in place. */
+export function draw(node, data, layout) {
+  return window.Plotly.react(node, data, layout, PLOT_CONFIG);
+}
+
+/** Fit every drawn plot to its container again (after a layout change such as projector mode). */
+export function resizeAll() {
+  for (const node of document.querySelectorAll(".plot.js-plotly-plot")) window.Plotly.Plots.resize(node);
+}
+
+/**
+ * The plot as a PNG data URL, with a title and a legend so the file stands on its own.
+ * @param {HTMLElement} node  a drawn plot
+ */
+export function plotPNG(node, title) {
+  const layout = {
+    ...node.layout,
+    title: { text: title, x: 0.02, font: { size: 14 } },
+    showlegend: true,
+    legend: { orientation: "h", y: -0.25, font: { size: 10 } },
+    margin: { ...node.layout.margin, t: 60, b: 110 },
+  };
+  const data = node.data.map((t) => ({ ...t, showlegend: t.meta !== "band-lower" }));
+  return window.Plotly.toImage({ data, layout }, { format: "png", width: 900, height: 560, scale: 1 });
+}

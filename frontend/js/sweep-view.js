@@ -1,0 +1,150 @@
+// The severity-sweep section: its inputs, run/cancel/bisect buttons, progress and result text.
+
+import { $, fmt } from "./dom.js";
+import { bisect, bracket, runPoints, severityList } from "./sweep-run.js";
+import { renderSweepPlots } from "./sweep-plots.js";
+
+export class SweepView {
+  /**
+   * @param {() => object} getState  the page state
+   * @param {(severity: number) => void} onOpen  show one severity in the main view
+   * @param {() => void} onInputs  a sweep input changed (the URL follows)
+   */
+  constructor({ getState, onOpen, onInputs }) {
+    Object.assign(this, { getState, onOpen, onInputs });
+    this.points = [];
+    this.threshold = null;
+    this.controller = null;
+    this.concurrency = 2;
+    this.ran = false;
+    $("sweep-run").addEventListener("click", () => this.run());
+    $("sweep-cancel").addEventListener("click", () => this.cancel());
+    $("sweep-bisect").addEventListener("click", () => this.refine());
+    for (const id of ["sweep-from", "sweep-to", "sweep-step"]) $(id).addEventListener("change", () => onInputs());
+  }
+
+  /** The sweep inputs as part of the page state (`run`: a sweep was started, so a link reruns it). */
+  inputs() {
+    return { from: Number($("sweep-from").value), to: Number($("sweep-to").value),
+      step: Number($("sweep-step").value), run: this.ran };
+  }
+
+  setInputs({ from, to, step }, maxSeverity) {
+    $("sweep-from").value = String(from);
+    $("sweep-to").value = String(to);
+    $("sweep-step").value = String(step);
+    this.setMax(maxSeverity);
+  }
+
+  /** The preset's largest severity bounds the inputs. */
+  setMax(maxSeverity) {
+    this.maxSeverity = maxSeverity;
+    for (const id of ["sweep-from", "sweep-to"]) $(id).max = String(Math.floor(maxSeverity));
+  }
+
+  severities() {
+    const { from, to, step } = this.inputs();
+    return severityList(from, Math.min(to, this.maxSeverity ?? to), step);
+  }
+
+  setBusy(busy, text) {
+    const section = $("sweep");
+    section.dataset.state = busy ? "running" : this.points.length ? "done" : "idle";
+    $("sweep-run").disabled = busy;
+    $("sweep-bisect").disabled = busy || !this.points.length;
+    $("sweep-cancel").hidden = !busy;
+    $("sweep-progress-text").textContent = text;
+  }
+
+  progress(done, total) {
+    const bar = $("sweep-progress");
+    bar.max = total;
+    if (done === null) bar.removeAttribute("value");
+    else bar.value = done;
+  }
+
+  draw() {
+    const max = this.maxSeverity ?? 100;
+    renderSweepPlots($("plot-sweep-gps"), $("plot-sweep-effort"), this.points, this.threshold, max);
+    const t = this.threshold;
+    let text = "";
+    if (t) {
+      const up = t.walkable_up_to_pct === null ? "does not walk even at the lowest severity"
+        : `walks up to ${fmt(t.walkable_up_to_pct, 0)} %`;
+      const fails = t.fails_at_pct === null ? "walks at every severity tried" : `first fails at ${fmt(t.fails_at_pct, 0)} %`;
+      const how = t.bisected ? `bisected on the server to ${fmt(t.tolerance_pct, 0)} %` : "from the sweep's points";
+      text = `Walkable threshold: ${up}; ${fails} (${how})${t.monotone ? "" : "; not monotone: walks again above a failure"}.`;
+    }
+    $("sweep-threshold").textContent = text;
+  }
+
+  async run() {
+    this.cancel();
+    const state = this.getState();
+    const severities = this.severities();
+    this.ran = true;
+    this.onInputs();
+    this.controller = new AbortController();
+    this.points = [];
+    this.threshold = null;
+    this.progress(0, severities.length);
+    this.setBusy(true, `Simulating ${severities.length} severities…`);
+    this.draw();
+    const started = performance.now();
+    try {
+      await runPoints(state, severities, {
+        concurrency: this.concurrency, signal: this.controller.signal,
+        onPoint: (point, done, total) => {
+          this.points.push(point);
+          this.threshold = bracket(this.points);
+          this.progress(done, total);
+          this.setBusy(true, `${done} of ${total} severities simulated…`);
+          this.draw();
+        },
+      });
+      const seconds = ((performance.now() - started) / 1000).toFixed(1);
+      this.setBusy(false, `${severities.length} severities simulated in ${seconds} s.`);
+    } catch (error) {
+      if (error.name !== "AbortError") this.setBusy(false, `Sweep stopped: ${error.message}`);
+    } finally {
+      this.controller = null;
+    }
+  }
+
+  async refine() {
+    const state = this.getState();
+    const severities = this.severities();
+    this.controller = new AbortController();
+    this.progress(null, 1);
+    this.setBusy(true, "Bisecting the threshold on the server…");
+    try {
+      const out = await bisect(state, severities, this.controller.signal);
+      this.points = out.points;
+      this.threshold = out.threshold;
+      this.progress(1, 1);
+      this.setBusy(false, "Threshold bisected.");
+      this.draw();
+    } catch (error) {
+      if (error.name !== "AbortError") this.setBusy(false, `Bisection stopped: ${error.message}`);
+    } finally {
+      this.controller = null;
+    }
+  }
+
+  cancel() {
+    if (!this.controller) return;
+    this.controller.abort();
+    this.controller = null;
+    this.setBusy(false, "Sweep cancelled.");
+  }
+
+  /** A click on a sweep point opens that severity in the main view. */
+  bindClicks() {
+    for (const id of ["plot-sweep-gps", "plot-sweep-effort"]) {
+      $(id).on?.("plotly_click", (event) => {
+        const x = event.points?.[0]?.x;
+        if (Number.isFinite(x)) this.onOpen(x);
+      });
+    }
+  }
+}

@@ -1,0 +1,56 @@
+// Drawing a result (or its absence) on the whole page: status, legend, cycle plots, summary, heat map,
+// stick figure and the download buttons.
+
+import { legendEntries, renderCyclePlots } from "./cycle-plots.js";
+import { $ } from "./dom.js";
+import { renderHeatmap } from "./heatmap.js";
+import { renderLegend } from "./legend.js";
+import { phaseList } from "./phases.js";
+import { describeStatus, renderStatus } from "./status.js";
+import { clearSummary, renderSummary } from "./summary.js";
+
+/** Trace labels that name the simulated case. */
+export function traceLabels(state, presets) {
+  const preset = presets.get(state.preset);
+  const title = preset ? preset.title.replace(/\s*\(.*\)$/, "") : state.preset;
+  const severity = state.preset === "normal" ? "" : ` ${state.severity} %`;
+  const custom = state.custom.length ? ` + ${state.custom.length} custom` : "";
+  const other = state.side === "right" ? "left" : "right";
+  return {
+    pathological: `Model, ${title}${severity}${custom} — ${state.side} leg`,
+    otherLeg: `Model, ${title}${severity}${custom} — ${other} leg`,
+  };
+}
+
+/**
+ * Everything that shows `result`; resolves when the plots are drawn. `normalCycle` (the model's normal
+ * gait) and `refs` (reference curves) stand in when the result has none.
+ */
+export function renderResult(given, state, presets, stick, { normalCycle = null, refs = null } = {}) {
+  const result = given.reference_curves || !refs ? given : { ...given, reference_curves: refs };
+  const labels = traceLabels(state, presets);
+  renderStatus($("status"), result);
+  renderLegend($("legend"), legendEntries(result, state, labels));
+  const note = result.cycle ? null : `No gait cycle to plot:<br>${describeStatus(result).headline.split(" — ")[0].toLowerCase()}`;
+  const drawn = [
+    renderCyclePlots(result, state, labels, result.cycle ? null : normalCycle, note),
+    renderHeatmap($("plot-heatmap"), result.comparison?.reference, state.heatUnit),
+  ];
+  renderSummary(result);
+  stick.setData(result.stick_figure, phaseList(result, state.phases), result.spatiotemporal?.stride_time_s);
+  $("download-csv").disabled = !result.cycle;
+  $("download-json").disabled = false;
+  return Promise.all(drawn);
+}
+
+/** Plots with the reference only (no result yet). */
+export function renderEmpty(state, presets, note, refs = null) {
+  const labels = traceLabels(state, presets);
+  const result = refs ? { reference_curves: refs } : null;
+  renderLegend($("legend"), legendEntries(result, state, labels));
+  clearSummary(note);
+  return Promise.all([
+    renderCyclePlots(result, state, labels, null, note),
+    renderHeatmap($("plot-heatmap"), null, state.heatUnit),
+  ]);
+}
