@@ -1,0 +1,272 @@
+"""The dashboard in a real browser against a real server: plots, phases, re-simulation on input, the fall
+status, URL state, downloads, the stick figure and the severity sweep.
+
+Every test waits for real simulations (seconds each, minutes on a loaded machine); test URLs ask for few
+steps to keep them short. Screenshots go to artifacts/screenshots/.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from urllib.parse import parse_qs, urlsplit
+
+import pytest
+
+pytestmark = pytest.mark.browser
+
+#: Longest wait for a simulation to reach the page (ms): the simulator is slow on a loaded machine.
+SIM_WAIT_MS = 600_000
+
+ANGLE_PLOTS = ("plot-angle-hip", "plot-angle-knee", "plot-angle-ankle")
+MOMENT_PLOTS = ("plot-moment-hip", "plot-moment-knee", "plot-moment-ankle")
+PHASES = ("IC", "LR", "MSt", "TSt", "PSw", "ISw", "MSw", "TSw")
+#: The normal gait, few steps (it converges within them).
+NORMAL = "preset=normal&steps=10"
+#: A case that falls: myelodysplasia beyond the paper's severity (fails at step 1).
+FALLING = "preset=myelodysplasia&severity=111&steps=10"
+
+
+def wait_rendered(page, count: int = 1) -> None:
+    """Until the page has drawn `count` results and no request is in flight."""
+    page.wait_for_function(
+        "n => Number(document.body.dataset.renders) >= n && document.body.dataset.busy === 'false'",
+        arg=count, timeout=SIM_WAIT_MS)
+
+
+def open_dashboard(page, server: str, query: str) -> None:
+    page.goto(f"{server}/?{query}")
+    wait_rendered(page)
+
+
+def traces(page, plot_id: str) -> list[dict]:
+    return page.evaluate("""id => document.getElementById(id).data.map(t => ({
+        meta: t.meta, name: t.name, y: Array.from(t.y || []).map(v => v === null ? null : Number(v))}))""", plot_id)
+
+
+def annotations(page, plot_id: str) -> list[dict]:
+    return page.evaluate("id => (document.getElementById(id).layout.annotations || []).map(a => ({name: a.name, "
+                         "text: a.text}))", plot_id)
+
+
+def plotted(page) -> str:
+    """Everything the six cycle plots draw, as one string to compare."""
+    return json.dumps({pid: traces(page, pid) for pid in ANGLE_PLOTS + MOMENT_PLOTS})
+
+
+def page_state(page) -> dict:
+    return page.evaluate("JSON.parse(JSON.stringify(window.pathogait.state))")
+
+
+def release_slider(page, value: float) -> None:
+    """Drag the severity slider through a few values, then release it at `value` (input…, then change)."""
+    page.evaluate("""v => {
+        const s = document.getElementById('severity');
+        for (const x of [Number(s.value) - 5, v + 5, v]) {
+            s.value = String(x); s.dispatchEvent(new Event('input', {bubbles: true}));
+        }
+        s.dispatchEvent(new Event('change', {bubbles: true}));
+    }""", value)
+
+
+def test_page_loads_and_draws_the_angle_plots(page, server, screenshots):
+    open_dashboard(page, server, NORMAL)
+    assert page.errors == [], page.errors
+    assert page.get_attribute("#status", "data-status").startswith("walking")
+    for pid in ANGLE_PLOTS:
+        metas = [t["meta"] for t in traces(page, pid)]
+        for role in ("band-lower", "band", "reference-mean", "normal", "pathological"):
+            assert role in metas, (pid, metas)
+        for t in traces(page, pid):
+            assert len(t["y"]) == 101 and any(v is not None for v in t["y"]), (pid, t["meta"])
+    for pid in ANGLE_PLOTS + MOMENT_PLOTS:
+        labels = [a["text"] for a in annotations(page, pid) if a["name"] == "phase-label"]
+        assert labels == list(PHASES), (pid, labels)
+        toe_off = [a["text"] for a in annotations(page, pid) if a["name"] == "toe-off-label"]
+        assert {"TO human", "TO model"} <= set(toe_off), (pid, toe_off)
+    for phase in PHASES:  # drawn as text in the SVG
+        assert page.locator(f"#plot-angle-knee .annotation-text:text-is('{phase}')").count() == 1
+    legend = page.inner_text("#legend")
+    assert "n = 42" in legend and "Model, normal gait" in legend
+    assert "GPS" in page.inner_text("#summary-scores")
+    assert page.locator("#plot-heatmap .hm").count() + page.locator("#plot-heatmap .heatmaplayer").count() > 0
+    page.screenshot(path=screenshots / "main-normal.png", full_page=True)
+    page.locator("#summary").screenshot(path=screenshots / "summary-normal.png")
+
+
+def test_changing_preset_and_severity_resimulates(page, server, screenshots, timing_log):
+    open_dashboard(page, server, NORMAL)
+    before = plotted(page)
+    renders = int(page.get_attribute("body", "data-renders"))
+    page.select_option("#preset", "myelodysplasia")  # starts a simulation at the preset's default severity
+    assert page.get_attribute("body", "data-busy") == "true"
+    release_slider(page, 50)  # supersedes it
+    wait_rendered(page, renders + 1)
+    state = page.evaluate("window.pathogait.result.input")
+    assert (state["preset"], state["severity_pct"]) == ("myelodysplasia", 50)
+    assert "preset=myelodysplasia" in page.url and "severity=50" in page.url
+    assert plotted(page) != before
+    assert page.errors == [], page.errors
+    last = page.evaluate("window.pathogait.timings.at(-1)")
+    timing_log(what="slider release to plots drawn", ms=round(last["ms"]), preset="myelodysplasia",
+               severity=50, status=last["status"], cache="cold")
+    # the superseded 100 % and then 50 % again come from the server's cache: the page's own overhead
+    release_slider(page, 100)
+    wait_rendered(page, renders + 2)
+    release_slider(page, 50)
+    wait_rendered(page, renders + 3)
+    cached = page.evaluate("window.pathogait.timings.at(-1)")
+    timing_log(what="slider release to plots drawn", ms=round(cached["ms"]), preset="myelodysplasia",
+               severity=50, status=cached["status"], cache="warm")
+    page.screenshot(path=screenshots / "main-myelodysplasia-50.png", full_page=True)
+
+
+def test_a_falling_case_shows_the_fall_status(page, server, screenshots):
+    open_dashboard(page, server, FALLING)
+    status = page.get_attribute("#status", "data-status")
+    assert status in ("fell", "failed"), status
+    headline = page.inner_text("#status-headline")
+    assert " at step " in headline and ("Falls" in headline or "Fails" in headline), headline
+    cause = page.evaluate("window.pathogait.result.failure.message")
+    assert cause in page.inner_text("#status")
+    if page.evaluate("window.pathogait.result.cycle") is None:
+        notes = [a["text"] for a in annotations(page, "plot-angle-hip") if a["name"] == "note"]
+        assert notes and notes[0].startswith("No gait cycle"), notes
+        assert page.is_disabled("#download-csv")
+    assert page.errors == [], page.errors
+    page.screenshot(path=screenshots / "main-falling.png", full_page=True)
+
+
+def test_url_state_round_trips(page, server):
+    query = "preset=poliomyelitis&severity=30&side=left&steps=2"
+    page.goto(f"{server}/?{query}")
+    page.wait_for_function("window.pathogait.presets.size > 0 && document.getElementById('preset').value")
+    page.select_option("#reference", "schwartz2008-children-free")
+    page.select_option("#phases", "model")
+    page.check("#other-leg")
+    page.click("#advanced summary")
+    page.fill("#gait-clearance", "0.06")
+    page.dispatch_event("#gait-clearance", "change")
+    page.click("#custom-add")
+    row = page.locator(".custom-row").first
+    row.locator("[data-field=joint]").select_option("knee")
+    row.locator("[data-field=kind]").select_option("max_torque_nm")
+    row.locator("[data-field=value]").fill("25")
+    row.locator("[data-field=value]").dispatch_event("change")
+    page.select_option("#heat-unit", "sd")
+    state = page_state(page)
+    url = page.url
+    q = parse_qs(urlsplit(url).query)
+    assert q["preset"] == ["poliomyelitis"] and q["severity"] == ["30"] and q["side"] == ["left"]
+    assert q["ref"] == ["schwartz2008-children-free"] and q["phases"] == ["model"] and q["other"] == ["1"]
+    assert q["hm"] == ["0.06"] and q["steps"] == ["2"] and q["heat"] == ["sd"]
+    assert q["mod"] == ["knee_extensor_right_max_torque_nm_25"]
+
+    fresh = page.context.new_page()
+    try:
+        fresh.goto(url)
+        fresh.wait_for_function("window.pathogait.presets.size > 0 && document.getElementById('preset').value")
+        assert page_state(fresh) == state
+        assert fresh.input_value("#preset") == "poliomyelitis"
+        assert fresh.input_value("#severity") == "30"
+        assert fresh.input_value("#side") == "left"
+        assert fresh.input_value("#reference") == "schwartz2008-children-free"
+        assert fresh.is_checked("#other-leg")
+        assert fresh.input_value("#gait-clearance") == "0.06"
+        assert fresh.locator(".custom-row [data-field=kind]").input_value() == "max_torque_nm"
+        assert fresh.get_attribute("#advanced", "open") is not None
+        assert fresh.url == url
+    finally:
+        fresh.close()
+
+
+def test_downloads_are_valid_files(page, server, downloads_dir):
+    open_dashboard(page, server, NORMAL)
+    with page.expect_download() as info:
+        page.click("#download-csv")
+    csv_path = downloads_dir / info.value.suggested_filename
+    info.value.save_as(csv_path)
+    rows = list(csv.DictReader(io.StringIO(csv_path.read_text())))
+    assert len(rows) == 101
+    assert float(rows[0]["percent"]) == 0 and float(rows[-1]["percent"]) == 100
+    assert "right_knee_flexion_deg" in rows[0] and "left_ankle_moment_nm" in rows[0]
+    float(rows[50]["right_knee_flexion_deg"])
+
+    with page.expect_download() as info:
+        page.click("#download-json")
+    data = json.loads(info.value.path().read_text())
+    assert data["status"].startswith("walking") and len(data["cycle"]["percent"]) == 101
+    assert info.value.suggested_filename.endswith(".json")
+
+    for button in ("#plot-angle-knee", "#plot-moment-hip"):
+        card = page.locator(".plot-card", has=page.locator(button))
+        with page.expect_download() as info:
+            card.locator("figcaption button").click()
+        assert info.value.path().read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert info.value.suggested_filename.endswith(".png")
+    with page.expect_download() as info:
+        page.click("#png-heatmap")
+    assert info.value.path().read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert page.errors == [], page.errors
+
+
+def test_stick_figure_plays_scrubs_and_names_the_phase(page, server, screenshots):
+    open_dashboard(page, server, NORMAL)
+    scrub = page.locator("#stick-scrub")
+    scrub.focus()
+    page.keyboard.press("End")
+    page.evaluate("s => { s.value = '70'; s.dispatchEvent(new Event('input', {bubbles: true})); }",
+                  scrub.element_handle())
+    caption = page.inner_text("#stick-caption")
+    assert caption.startswith("70 %") and "ISw" in caption and "initial swing" in caption, caption
+    hip_before = page.get_attribute("#stick-svg polyline.torso", "points")
+    page.click("#stick-play")
+    assert page.get_attribute("#stick-play", "aria-pressed") == "true"
+    page.wait_for_function(f"document.querySelector('#stick-svg polyline.torso').getAttribute('points') "
+                           f"!== {json.dumps(hip_before)}", timeout=10_000)
+    page.click("#stick-play")
+    assert page.get_attribute("#stick-play", "aria-pressed") == "false"
+    scrub.focus()
+    page.keyboard.press("Home")
+    assert page.inner_text("#stick-caption").startswith("0 %")
+    page.locator("#stick").screenshot(path=screenshots / "stick-figure.png")
+
+
+def test_severity_sweep_plots_gps_effort_and_threshold(page, server, screenshots):
+    open_dashboard(page, server, "preset=myelodysplasia&severity=50&steps=10&sw_from=0&sw_to=111&sw_step=50")
+    page.click("#sweep-run")
+    page.wait_for_function("document.getElementById('sweep').dataset.state === 'running'", timeout=5_000)
+    assert "severities" in page.inner_text("#sweep-progress-text")
+    page.wait_for_function("document.getElementById('sweep').dataset.state === 'done'", timeout=SIM_WAIT_MS)
+    assert page.evaluate("document.getElementById('sweep-progress').value") == 4  # 0, 50, 100, 111
+    assert "4 severities simulated" in page.inner_text("#sweep-progress-text")
+    gps = {t["meta"]: t for t in traces(page, "plot-sweep-gps")}
+    failed = page.evaluate("document.getElementById('plot-sweep-gps').data.find(t => t.meta === 'failed').x.length")
+    assert len(gps["gps"]["y"]) + failed == 4 and failed >= 1
+    effort = [t["meta"] for t in traces(page, "plot-sweep-effort")]
+    assert {"effort-total", "effort-hip", "effort-knee", "effort-ankle"} <= set(effort)
+    assert page.inner_text("#sweep-threshold").startswith("Walkable threshold:")
+    assert "sweep=1" in page.url
+    assert page.errors == [], page.errors
+    page.locator("#sweep").screenshot(path=screenshots / "severity-sweep.png")
+
+
+def test_controls_are_labelled_and_keyboard_reachable_and_projector_mode(page, server, screenshots):
+    open_dashboard(page, server, "preset=myelodysplasia&severity=50&steps=10")  # simulated (cached) above
+    unlabelled = page.evaluate("""() => [...document.querySelectorAll('input, select, button')]
+        .filter(e => !e.closest('.modebar'))
+        .filter(e => !(e.labels && e.labels.length) && !e.getAttribute('aria-label') && !e.textContent.trim())
+        .map(e => e.id || e.outerHTML.slice(0, 60))""")
+    assert unlabelled == [], unlabelled
+    reached = set()
+    for _ in range(40):
+        page.keyboard.press("Tab")
+        reached.add(page.evaluate("document.activeElement.id"))
+    assert {"preset", "severity", "side", "reference"} <= reached, reached
+    page.click("#projector")
+    assert page.get_attribute("#projector", "aria-pressed") == "true" and "big=1" in page.url
+    assert page.evaluate("getComputedStyle(document.documentElement).fontSize") == "19px"
+    page.wait_for_timeout(500)
+    page.screenshot(path=screenshots / "main-projector.png")
+    assert page.errors == [], page.errors
