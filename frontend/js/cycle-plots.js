@@ -58,8 +58,6 @@ function modelTraces(spec, result, state, labels, normalCycle) {
   const cycle = result?.cycle;
   const x = cycle?.percent || PERCENT;
   const traces = [];
-  const normal = cycle?.normal?.[state.side] || normalCycle?.[state.side];
-  if (normal) traces.push(lineTrace(x, normal[spec.key], "Model, normal gait", STYLE.normal, "normal"));
   if (cycle) {
     const other = state.side === "right" ? "left" : "right";
     if (state.otherLeg && cycle.legs?.[other]) {
@@ -68,6 +66,9 @@ function modelTraces(spec, result, state, labels, normalCycle) {
     const leg = cycle.legs?.[state.side] || cycle;
     traces.push(lineTrace(x, leg[spec.key], labels.pathological, STYLE.pathological, "pathological"));
   }
+  // the thinner dashed normal gait on top, so that it shows where the two coincide
+  const normal = cycle?.normal?.[state.side] || normalCycle?.[state.side];
+  if (normal) traces.push(lineTrace(x, normal[spec.key], "Model, normal gait", STYLE.normal, "normal"));
   return traces;
 }
 

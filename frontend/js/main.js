@@ -135,7 +135,10 @@ async function redraw() {
 }
 
 function bindButtons() {
-  $("cancel").addEventListener("click", () => runner.cancel());
+  $("cancel").addEventListener("click", () => {
+    runner.cancel();
+    $("busy-text").textContent = page.result ? "Cancelled: the previous result is shown" : "Cancelled";
+  });
   $("download-json").addEventListener("click", () => page.result && downloadJSON(page.state, page.result));
   $("download-csv").addEventListener("click", () => downloadCSV(page.state).catch((e) => renderError($("status"), e)));
   $("copy-link").addEventListener("click", async () => {

@@ -270,3 +270,20 @@ def test_controls_are_labelled_and_keyboard_reachable_and_projector_mode(page, s
     page.wait_for_timeout(500)
     page.screenshot(path=screenshots / "main-projector.png")
     assert page.errors == [], page.errors
+
+
+def test_out_of_range_input_is_flagged_and_not_sent(page, server):
+    open_dashboard(page, server, NORMAL)
+    renders = page.get_attribute("body", "data-renders")
+    page.click("#advanced summary")
+    page.fill("#gait-speed", "5")  # Vp must be within [0.2, 3.0] m/s
+    page.dispatch_event("#gait-speed", "change")
+    assert page.get_attribute("#gait-speed", "aria-invalid") == "true"
+    assert "out of range" in page.inner_text("#form-error")
+    assert page.get_attribute("body", "data-busy") == "false"
+    assert "vp=1.4" in page.url  # the state (and the link) keep the last valid value
+    page.fill("#gait-speed", "1.4")
+    page.dispatch_event("#gait-speed", "change")
+    assert page.get_attribute("#gait-speed", "aria-invalid") == "false" and page.inner_text("#form-error") == ""
+    wait_rendered(page, int(renders) + 1)
+    assert page.errors == [], page.errors
