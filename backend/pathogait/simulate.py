@@ -10,11 +10,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from enum import Enum
-from typing import Protocol
+from typing import NamedTuple, Protocol
 
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from . import fast
 from .actuation import TorqueLimits, apply_limits
 from .control import ControllerGains, StepReference, control
 from .dynamics import total_energy
@@ -25,6 +26,10 @@ from .impact import impact
 from .model import BipedParameters, point_jacobian, point_jacobian_rate, point_position
 
 SIDES = ("right", "left")
+ENGINES = ("fast", "reference")
+#: The terminal events of a step, in the order both engines report them.
+EVENTS = ("touchdown", "fall-hip", "fall-torso", "singular", "diverged")
+_UNLIMITED = TorqueLimits.unlimited()
 
 
 class Status(str, Enum):
@@ -55,7 +60,9 @@ class SimulationOptions:
     step time never ends; hip_min_fraction: fall when the hip drops below this × leg length;
     torso_limit_rad: fall when |torso angle| exceeds it; min_step_fraction: a touchdown closer than this ×
     the touchdown separation is a scuff; gamma_sigma_min: smallest singular value of Γ treated as singular;
-    max_joint_rate: a joint rate above this (rad/s) is divergence.
+    max_joint_rate: a joint rate above this (rad/s) is divergence; engine: "fast" (compiled, :mod:`pathogait.fast`;
+    without numba it falls back to "reference", saying so in the message) or "reference" (scipy ``solve_ivp``
+    with ``method``, ``rtol``, ``atol``); fast_rtol/fast_atol: the fast engine's tolerances.
     """
 
     max_steps: int = 40
@@ -73,8 +80,13 @@ class SimulationOptions:
     gamma_sigma_min: float = 1e-3
     max_joint_rate: float = 60.0
     method: str = "DOP853"
+    engine: str = "fast"
+    fast_rtol: float = 1e-5
+    fast_atol: float = 1e-6
 
     def __post_init__(self) -> None:
+        if self.engine not in ENGINES:
+            raise PathogaitError("engine", f"must be one of {', '.join(ENGINES)}, got {self.engine!r}")
         if not isinstance(self.max_steps, int) or not 1 <= self.max_steps <= 500:
             raise PathogaitError("max_steps", f"must be an integer in [1, 500], got {self.max_steps!r}")
         if self.first_stance not in SIDES:
@@ -143,6 +155,17 @@ class SimulationResult:
         return self.status in (Status.WALKING_CONVERGED, Status.WALKING_NOT_CONVERGED)
 
 
+class _StepRun(NamedTuple):
+    """One step from an engine: the event that ended it (None: none by t_max), end time (s) and state, and
+    samples at ``ts`` (s since step start): x (N, 10), torques commanded, applied (N, 5), em (N, 4), grf (N, 2)."""
+
+    cause: str | None
+    t_end: float
+    x_end: np.ndarray
+    ts: np.ndarray
+    samples: tuple
+
+
 class _Stop(Exception):
     """A step ended in a fall or failure; ``record`` is what was simulated of it."""
 
@@ -167,6 +190,7 @@ def simulate(
     def sigma_of(side: str) -> float:
         return modifier.knee_bias(side, gait.knee_bias_rad) if modifier else gait.knee_bias_rad
 
+    integrate, note = _engine(options.engine)
     side = options.first_stance
     q = initial_configuration(gait, sigma_of(side), params)
     records: list[dict] = []
@@ -175,8 +199,8 @@ def simulate(
     t_offset = 0.0
 
     def result(status: Status, message: str, converged=False, period=None, failure=None) -> SimulationResult:
-        return SimulationResult(status, message, gait, tuple(steps), _join(records), converged, period, failure,
-                                tuple(starts))
+        return SimulationResult(status, message + note, gait, tuple(steps), _join(records), converged, period,
+                                failure, tuple(starts))
 
     if q is None:
         msg = "no configuration satisfies the gait constraints at step start (step length too long for the legs?)"
@@ -187,7 +211,7 @@ def simulate(
         starts.append(np.concatenate([q, dq]))
         try:
             record, summary, (q, dq) = _step(k, side, q, dq, ConstraintTargets.for_step(gait, sigma_of(side)),
-                                             gait, modifier, params, gains, options, t_offset)
+                                             gait, modifier, params, gains, options, t_offset, integrate)
         except _Stop as stop:
             status = Status.FELL if stop.cause.startswith(("fall", "strike", "scuff")) else Status.FAILED
             message = f"{status.value} at step {k + 1} (t = {t_offset + stop.time:.3f} s): {stop.message}"
@@ -209,6 +233,13 @@ def simulate(
     return result(Status.WALKING_NOT_CONVERGED, f"walked {len(steps)} steps without converging")
 
 
+def _engine(name: str):
+    """The engine's step integrator, and a note for the result message when the fast one is unavailable."""
+    if name == "fast" and not fast.AVAILABLE:
+        return _integrate_reference, f" [reference engine: {fast.UNAVAILABLE_REASON}]"
+    return (_integrate_fast if name == "fast" else _integrate_reference), ""
+
+
 def _period(starts: list[np.ndarray], tol: float) -> int | None:
     """1 or 2 if the newest post-impact state repeats the one 1 or 2 steps earlier within tol."""
     for p in (1, 2):
@@ -217,60 +248,19 @@ def _period(starts: list[np.ndarray], tol: float) -> int | None:
     return None
 
 
-def _step(k, side, q0, dq0, targets, gait, modifier, params, gains, options, t_offset):
+def _step(k, side, q0, dq0, targets, gait, modifier, params, gains, options, t_offset, integrate):
     """Integrate one step; return (trajectory record, summary, relabelled post-impact state)."""
-    ref = StepReference.at_step_start(q0, dq0, targets, params)
-    pts = params.points
-    tip, hip = pts["swing_tip"], pts["hip"]
     hip_min = options.hip_min_fraction * params.leg_length_m
-    limits = modifier.torque_limits(side) if modifier else TorqueLimits.unlimited()
-    unlimited = limits.is_unlimited
-
-    def torques(t, q, dq):
-        out = control(t, q, dq, ref, gains, params)
-        return out, (out.torque if unlimited else apply_limits(out.torque, limits))
-
-    def rhs(t, x):
-        out, applied = torques(t, x[:5], x[5:])
-        return np.concatenate([x[5:], np.linalg.solve(out.mass, applied - out.bias)])
-
-    def touchdown(t, x):
-        return point_position(tip, x[:5])[1]
-
-    def hip_low(t, x):
-        return point_position(hip, x[:5])[1] - hip_min
-
-    def torso_tilt(t, x):
-        return options.torso_limit_rad - abs(x[0] + x[1] + x[2])
-
-    def singular(t, x):
-        _, gamma, _ = constraint_kinematics(x[:5], x[5:], targets, params)
-        return np.linalg.svd(gamma, compute_uv=False)[-1] - options.gamma_sigma_min
-
-    def diverging(t, x):
-        return options.max_joint_rate - np.max(np.abs(x[5:]))
-
-    events = [touchdown, hip_low, torso_tilt, singular, diverging]
-    for ev in events:
-        ev.terminal = True
-    touchdown.direction = -1.0
+    limits = modifier.torque_limits(side) if modifier else _UNLIMITED
     t_max = options.max_step_factor * gait.nominal_step_time_s
-    try:
-        sol = solve_ivp(rhs, (0.0, t_max), np.concatenate([q0, dq0]), method=options.method, rtol=options.rtol,
-                        atol=options.atol, events=events, dense_output=True)
-    except np.linalg.LinAlgError as exc:
-        raise _Stop("singular", f"linear algebra failed ({exc})", 0.0) from exc
-    t_end = float(sol.t[-1])
-    if sol.status == -1 or not np.all(np.isfinite(sol.y)):
-        raise _Stop("integration", f"integration failed: {sol.message}", t_end)
-    record = _sample(sol, t_end, k, side, torques, params, options, t_offset)
-    fired = [name for name, te in zip(("touchdown", "fall-hip", "fall-torso", "singular", "diverged"), sol.t_events)
-             if len(te)]
-    x_end = sol.y[:, -1]
-    q, dq = x_end[:5], x_end[5:]
-    if not fired:
+    run = integrate(q0, dq0, targets, limits, params, gains, options, t_max)
+    xs, cmd, app, err, grf = run.samples
+    n = len(run.ts)
+    record = {"t": run.ts + t_offset, "step": np.full(n, k), "stance_side": np.full(n, side), "q": xs[:, :5],
+              "dq": xs[:, 5:], "torque_commanded": cmd, "torque_applied": app, "grf": grf, "error": err}
+    t_end, q, dq, cause = run.t_end, run.x_end[:5], run.x_end[5:], run.cause
+    if cause is None:
         raise _Stop("never-ends", f"the swing tip did not touch down within {t_max:.2f} s", t_end, record)
-    cause = fired[0]
     if cause == "fall-hip":
         raise _Stop(cause, f"the hip dropped below {hip_min:.2f} m", t_end, record)
     if cause == "fall-torso":
@@ -279,7 +269,7 @@ def _step(k, side, q0, dq0, targets, gait, modifier, params, gains, options, t_o
         raise _Stop(cause, "the constraint Jacobian Γ became singular (swing knee straight)", t_end, record)
     if cause == "diverged":
         raise _Stop(cause, f"a joint rate exceeded {options.max_joint_rate:g} rad/s", t_end, record)
-    x_tip = float(point_position(tip, q)[0])
+    x_tip = float(point_position(params.points["swing_tip"], q)[0])
     separation = gait.touchdown_separation_m
     if x_tip <= 0:
         raise _Stop("strike-behind", f"the swing tip struck the ground behind the stance foot (x = {x_tip:.3f} m)",
@@ -317,10 +307,75 @@ def _step(k, side, q0, dq0, targets, gait, modifier, params, gains, options, t_o
     return record, summary, (hit.q, hit.dq)
 
 
-def _sample(sol, t_end, k, side, torques, params, options, t_offset) -> dict:
-    """Evaluate the dense solution on a uniform grid with torques, tracking errors and ground reaction."""
-    n = max(2, math.ceil(t_end / options.sample_dt_s) + 1)
-    ts = np.linspace(0.0, t_end, n)
+def _integrate_reference(q0, dq0, targets, limits, params, gains, options, t_max) -> _StepRun:
+    """The readable engine: :func:`pathogait.control.control` integrated by scipy's ``solve_ivp``."""
+    ref = StepReference.at_step_start(q0, dq0, targets, params)
+    tip, hip = params.points["swing_tip"], params.points["hip"]
+    hip_min = options.hip_min_fraction * params.leg_length_m
+    unlimited = limits.is_unlimited
+
+    def torques(t, q, dq):
+        out = control(t, q, dq, ref, gains, params)
+        return out, (out.torque if unlimited else apply_limits(out.torque, limits))
+
+    def rhs(t, x):
+        out, applied = torques(t, x[:5], x[5:])
+        return np.concatenate([x[5:], np.linalg.solve(out.mass, applied - out.bias)])
+
+    def touchdown(t, x):
+        return point_position(tip, x[:5])[1]
+
+    def hip_low(t, x):
+        return point_position(hip, x[:5])[1] - hip_min
+
+    def torso_tilt(t, x):
+        return options.torso_limit_rad - abs(x[0] + x[1] + x[2])
+
+    def singular(t, x):
+        _, gamma, _ = constraint_kinematics(x[:5], x[5:], targets, params)
+        return np.linalg.svd(gamma, compute_uv=False)[-1] - options.gamma_sigma_min
+
+    def diverging(t, x):
+        return options.max_joint_rate - np.max(np.abs(x[5:]))
+
+    events = [touchdown, hip_low, torso_tilt, singular, diverging]
+    for ev in events:
+        ev.terminal = True
+    touchdown.direction = -1.0
+    try:
+        sol = solve_ivp(rhs, (0.0, t_max), np.concatenate([q0, dq0]), method=options.method, rtol=options.rtol,
+                        atol=options.atol, events=events, dense_output=True)
+    except np.linalg.LinAlgError as exc:
+        raise _Stop("singular", f"linear algebra failed ({exc})", 0.0) from exc
+    t_end = float(sol.t[-1])
+    if sol.status == -1 or not np.all(np.isfinite(sol.y)):
+        raise _Stop("integration", f"integration failed: {sol.message}", t_end)
+    ts = _sample_times(t_end, options)
+    fired = [name for name, te in zip(EVENTS, sol.t_events) if len(te)]
+    return _StepRun(fired[0] if fired else None, t_end, sol.y[:, -1], ts, _sample_reference(sol, ts, torques, params))
+
+
+def _integrate_fast(q0, dq0, targets, limits, params, gains, options, t_max) -> _StepRun:
+    """The compiled engine (:mod:`pathogait.fast`): the same events and samples as the reference."""
+    events = (options.hip_min_fraction * params.leg_length_m, options.torso_limit_rad, options.gamma_sigma_min,
+              options.max_joint_rate)
+    step = fast.integrate_step(q0, dq0, targets, limits, params, gains, np.array(events), t_max, options.fast_rtol,
+                               options.fast_atol)
+    if step.failure or not np.all(np.isfinite(step.x_end)):
+        cause = "singular" if step.status == fast.SINGULAR else "integration"
+        raise _Stop(cause, f"integration failed: {step.failure or 'non-finite state'}", step.t_end)
+    ts = _sample_times(step.t_end, options)
+    return _StepRun(EVENTS[step.event] if step.event >= 0 else None, step.t_end, step.x_end, ts, fast.sample(step, ts))
+
+
+def _sample_times(t_end: float, options: SimulationOptions) -> np.ndarray:
+    """Uniform grid of the stored trajectory over [0, t_end] (s), both ends included."""
+    return np.linspace(0.0, t_end, max(2, math.ceil(t_end / options.sample_dt_s) + 1))
+
+
+def _sample_reference(sol, ts, torques, params):
+    """The reference engine's samples at ts: states, torques, tracking errors and ground reaction."""
+    n = len(ts)
     xs = sol.sol(ts).T
     xs[-1] = sol.y[:, -1]
     com = params.com_total
@@ -333,8 +388,7 @@ def _sample(sol, t_end, k, side, torques, params, options, t_offset) -> dict:
         acc = point_jacobian(com, q) @ ddq + point_jacobian_rate(com, q, dq) @ dq
         cmd[i], app[i], err[i] = out.torque, applied, out.error
         grf[i] = m * acc + np.array([0.0, m * g])
-    return {"t": ts + t_offset, "step": np.full(n, k), "stance_side": np.full(n, side), "q": xs[:, :5],
-            "dq": xs[:, 5:], "torque_commanded": cmd, "torque_applied": app, "grf": grf, "error": err}
+    return xs, cmd, app, err, grf
 
 
 def _join(records: list[dict]) -> Trajectory:

@@ -1,0 +1,292 @@
+"""Compiled integrator of one step: Dormand–Prince 5(4) with dense output and terminal events.
+
+Step-size control, first-step selection, event detection and root finding follow scipy's ``solve_ivp``
+(``RK45``; events active on a sign change between accepted steps, touchdown only going down, root found by
+Brent's method on the dense output to 4 ε, the earliest terminal event ends the step and the final state is
+the dense output there), so the fast engine ends a step exactly where the reference does. The integration
+is compiled as a whole with numba: no Python call per right-hand-side evaluation.
+
+The two entry points are compiled on first use with ``cache=True``. numba keys a cached function on its own
+file only, so they close over a digest of the kernel modules they inline: editing those recompiles them.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import inspect
+import math
+
+import numpy as np
+
+from . import _generated_fast, fast_kernel
+from .fast_kernel import (accelerations, com_acceleration, event_values, exact_singular_margin, jit, jit_nrt, numba, rhs,
+                          start_errors, workspace)
+
+# Dormand & Prince (1980) RK5(4)7M tableau, error weights and Shampine's dense output (as scipy.integrate.RK45).
+RK_C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0])
+RK_A = np.array([
+    [0.0, 0.0, 0.0, 0.0, 0.0],
+    [1 / 5, 0.0, 0.0, 0.0, 0.0],
+    [3 / 40, 9 / 40, 0.0, 0.0, 0.0],
+    [44 / 45, -56 / 15, 32 / 9, 0.0, 0.0],
+    [19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729, 0.0],
+    [9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656],
+])
+RK_B = np.array([35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84])
+RK_E = np.array([-71 / 57600, 0.0, 71 / 16695, -71 / 1920, 17253 / 339200, -22 / 525, 1 / 40])
+RK_P = np.array([
+    [1.0, -8048581381 / 2820520608, 8663915743 / 2820520608, -12715105075 / 11282082432],
+    [0.0, 0.0, 0.0, 0.0],
+    [0.0, 131558114200 / 32700410799, -68118460800 / 10900136933, 87487479700 / 32700410799],
+    [0.0, -1754552775 / 470086768, 14199869525 / 1410260304, -10690763975 / 1880347072],
+    [0.0, 127303824393 / 49829197408, -318862633887 / 49829197408, 701980252875 / 199316789632],
+    [0.0, -282668133 / 205662961, 2019193451 / 616988883, -1453857185 / 822651844],
+    [0.0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423],
+])
+SAFETY, MIN_FACTOR, MAX_FACTOR = 0.9, 0.2, 10.0
+EPS = float(np.finfo(float).eps)
+MAX_SEGMENTS = 1_000_000  # accepted steps before giving up (the reference has no such limit)
+# integrate's status codes
+REACHED_END, EVENT, STEP_TOO_SMALL, SINGULAR, TOO_MANY_STEPS = 0, 1, -1, -2, -3
+
+
+@jit
+def _rms(v, scale):
+    """Root mean square of v / scale."""
+    total = 0.0
+    for i in range(v.size):
+        total += (v[i] / scale[i]) ** 2
+    return math.sqrt(total / v.size)
+
+
+@jit
+def _dense(seg_t, seg_h, seg_y, seg_q, j, t, out):
+    """State at time t from segment j's interpolant y_old + h Q [σ, σ², σ³, σ⁴], σ = (t − t_old)/h."""
+    h = seg_h[j]
+    s = (t - seg_t[j]) / h
+    p1, p2 = s, s * s
+    p3 = p2 * s
+    p4 = p3 * s
+    for i in range(10):
+        out[i] = seg_y[j, i] + h * (seg_q[j, i, 0] * p1 + seg_q[j, i, 1] * p2 + seg_q[j, i, 2] * p3
+                                    + seg_q[j, i, 3] * p4)
+
+
+@jit_nrt
+def _event_at(t, k, j, seg, p, w, ev, ws, x, g):
+    _dense(seg[0], seg[1], seg[2], seg[3], j, t, x)
+    event_values(x, p, w, ev, ws, g)
+    exact_singular_margin(ws, ev, g)
+    return g[k]
+
+
+@jit_nrt
+def _brent(k, j, a, b, fa, fb, seg, p, w, ev, ws, x, g):
+    """Root of event k on [a, b] along segment j (Brent's method, as scipy.optimize.brentq, xtol = rtol = 4 ε)."""
+    xtol = rtol = 4 * EPS
+    if fa == 0.0:
+        return a
+    if fb == 0.0:
+        return b
+    xpre, xcur, fpre, fcur = a, b, fa, fb
+    xblk = fblk = spre = scur = 0.0
+    for _ in range(100):
+        if fpre != 0.0 and fcur != 0.0 and (fpre < 0.0) != (fcur < 0.0):
+            xblk, fblk = xpre, fpre
+            spre = scur = xcur - xpre
+        if abs(fblk) < abs(fcur):
+            xpre, xcur, xblk = xcur, xblk, xcur
+            fpre, fcur, fblk = fcur, fblk, fcur
+        delta = (xtol + rtol * abs(xcur)) / 2
+        sbis = (xblk - xcur) / 2
+        if fcur == 0.0 or abs(sbis) < delta:
+            return xcur
+        if abs(spre) > delta and abs(fcur) < abs(fpre):
+            if xpre == xblk:
+                stry = -fcur * (xcur - xpre) / (fcur - fpre)
+            else:
+                dpre = (fpre - fcur) / (xpre - xcur)
+                dblk = (fblk - fcur) / (xblk - xcur)
+                stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
+            if 2 * abs(stry) < min(abs(spre), 3 * abs(sbis) - delta):
+                spre, scur = scur, stry
+            else:
+                spre = scur = sbis
+        else:
+            spre = scur = sbis
+        xpre, fpre = xcur, fcur
+        xcur += scur if abs(scur) > delta else (delta if sbis > 0 else -delta)
+        fcur = _event_at(xcur, k, j, seg, p, w, ev, ws, x, g)
+    return xcur
+
+
+@jit
+def _combine(y, h, coef, stages, kst, out):
+    """out = y + h Σ_r coef[r] k_r over the first ``stages`` stages."""
+    for i in range(10):
+        acc = 0.0
+        for r in range(stages):
+            acc += coef[r] * kst[r, i]
+        out[i] = y[i] + h * acc
+
+
+@jit_nrt
+def _grow(seg, n):
+    """Double the capacity of the segment store (t_old, h, y_old, Q) when full."""
+    if n < seg[0].size:
+        return seg
+    cap = 2 * seg[0].size
+    t, h, y, q = np.empty(cap), np.empty(cap), np.empty((cap, 10)), np.empty((cap, 10, 4))
+    t[:n], h[:n], y[:n], q[:n] = seg[0][:n], seg[1][:n], seg[2][:n], seg[3][:n]
+    return t, h, y, q
+
+
+@jit_nrt
+def _integrate(x0, t_max, rtol, atol, p, w, lim, ev, stats):
+    """Integrate one step from x0 (10,) until an event or t_max (s). Fills w's step-start errors, and stats
+    (2,) with the number of right-hand-side evaluations and of rejected steps.
+
+    Returns (status, event index or −1, t_end, x_end (10,), number of segments, segments (t_old, h, y_old, Q)).
+    """
+    ws = workspace()
+    cmd, app = np.empty(5), np.empty(5)
+    start_errors(x0, p, w, ws)
+    stats[0], stats[1] = 2, 0
+    seg = (np.empty(256), np.empty(256), np.empty((256, 10)), np.empty((256, 10, 4)))
+    kst = np.empty((7, 10))
+    y, y_new, tmp, x = x0.copy(), np.empty(10), np.empty(10), np.empty(10)
+    g, g_new, g_try = np.empty(5), np.empty(5), np.empty(5)
+    if not rhs(0.0, y, p, w, lim, ws, cmd, app, kst[0]):
+        return SINGULAR, -1, 0.0, y, 0, seg
+    event_values(y, p, w, ev, ws, g)
+    exact_singular_margin(ws, ev, g)
+    # first step (scipy's select_initial_step, error-estimator order 4)
+    scale = atol + np.abs(y) * rtol
+    d0, d1 = _rms(y, scale), _rms(kst[0], scale)
+    h0 = 1e-6 if d0 < 1e-5 or d1 < 1e-5 else 0.01 * d0 / d1
+    h0 = min(h0, t_max)
+    if not rhs(h0, y + h0 * kst[0], p, w, lim, ws, cmd, app, tmp):
+        return SINGULAR, -1, 0.0, y, 0, seg
+    d2 = _rms(tmp - kst[0], scale) / h0
+    h1 = max(1e-6, h0 * 1e-3) if d1 <= 1e-15 and d2 <= 1e-15 else (0.01 / max(d1, d2)) ** 0.2
+    h_abs = min(100 * h0, h1, t_max)
+    t, n = 0.0, 0
+    while True:
+        min_step = 10 * (np.nextafter(t, np.inf) - t)
+        h_abs = max(h_abs, min_step)
+        rejected = False
+        while True:  # one accepted step
+            if h_abs < min_step:
+                return STEP_TOO_SMALL, -1, t, y, n, seg
+            t_new = min(t + h_abs, t_max)
+            h = t_new - t
+            stats[0] += 6
+            for s in range(1, 6):
+                _combine(y, h, RK_A[s], s, kst, tmp)
+                if not rhs(t + RK_C[s] * h, tmp, p, w, lim, ws, cmd, app, kst[s]):
+                    return SINGULAR, -1, t, y, n, seg
+            _combine(y, h, RK_B, 6, kst, y_new)
+            if not rhs(t_new, y_new, p, w, lim, ws, cmd, app, kst[6]):
+                return SINGULAR, -1, t, y, n, seg
+            err = 0.0
+            for i in range(10):
+                e = 0.0
+                for r in range(7):
+                    e += kst[r, i] * RK_E[r]
+                e *= h / (atol + max(abs(y[i]), abs(y_new[i])) * rtol)
+                err += e * e
+            err = math.sqrt(err / 10)
+            if err < 1.0:
+                factor = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err ** -0.2)
+                h_abs *= min(1.0, factor) if rejected else factor
+                break
+            h_abs *= max(MIN_FACTOR, SAFETY * err ** -0.2) if err == err else MIN_FACTOR
+            rejected = True
+            stats[1] += 1
+        seg = _grow(seg, n)
+        if n >= MAX_SEGMENTS:
+            return TOO_MANY_STEPS, -1, t, y, n, seg
+        seg[0][n], seg[1][n] = t, h
+        seg[2][n] = y
+        for i in range(10):
+            for c in range(4):
+                acc = 0.0
+                for r in range(7):
+                    acc += kst[r, i] * RK_P[r, c]
+                seg[3][n, i, c] = acc
+        n += 1
+        event_values(y_new, p, w, ev, ws, g_new)
+        exact_singular_margin(ws, ev, g_new)
+        first, t_first = -1, np.inf
+        for k in range(5):
+            up = g[k] <= 0.0 and g_new[k] >= 0.0
+            down = g[k] >= 0.0 and g_new[k] <= 0.0
+            if down or (up and k != 0):  # touchdown (k = 0) counts only going down
+                root = _brent(k, n - 1, t, t_new, g[k], g_new[k], seg, p, w, ev, ws, x, g_try)
+                if root < t_first:
+                    first, t_first = k, root
+        if first >= 0:
+            _dense(seg[0], seg[1], seg[2], seg[3], n - 1, t_first, x)
+            return EVENT, first, t_first, x, n, seg
+        t = t_new
+        y[:] = y_new
+        g[:] = g_new
+        kst[0] = kst[6]
+        if t >= t_max:
+            return REACHED_END, -1, t, y, n, seg
+
+
+@jit_nrt
+def _sample(ts, x_end, n, seg, p, w, lim):
+    """States, commanded and applied torques (N m), errors em and ground reaction (N) at the times ts (s).
+
+    The last sample is x_end (as the reference does with the solver's final state).
+    """
+    m = len(ts)
+    xs, cmd, app = np.empty((m, 10)), np.empty((m, 5)), np.empty((m, 5))
+    err, grf, ddq = np.empty((m, 4)), np.empty((m, 2)), np.empty(5)
+    ws = workspace()
+    mass = 2 * p[0] + 2 * p[4] + p[8]
+    j = 0
+    for i in range(m):
+        t = ts[i]
+        while j < n - 1 and seg[0][j + 1] < t:
+            j += 1
+        if i == m - 1:
+            xs[i] = x_end
+        else:
+            _dense(seg[0], seg[1], seg[2], seg[3], j, t, xs[i])
+        accelerations(t, xs[i], p, w, lim, ws, cmd[i], app[i], ddq, 0, True)
+        for c in range(4):
+            err[i, c] = ws[fast_kernel.WS_E][c]
+        ax, ay = com_acceleration(xs[i], ddq, p)
+        grf[i, 0] = mass * ax
+        grf[i, 1] = mass * ay + mass * p[11]
+    return xs, cmd, app, err, grf
+
+
+def _entry_points(digest):
+    """Cacheable wrappers of _integrate and _sample whose closure holds digest (part of numba's cache key)."""
+
+    def integrate(x0, t_max, rtol, atol, p, w, lim, ev, stats):
+        if digest == "":
+            raise ValueError("kernel digest missing")
+        return _integrate(x0, t_max, rtol, atol, p, w, lim, ev, stats)
+
+    def sample(ts, x_end, n, seg, p, w, lim):
+        if digest == "":
+            raise ValueError("kernel digest missing")
+        return _sample(ts, x_end, n, seg, p, w, lim)
+
+    return integrate, sample
+
+
+@functools.cache
+def kernels():
+    """(integrate, sample) compiled with numba's on-disk cache, or None when numba is not importable."""
+    if numba is None:
+        return None
+    source = "".join(inspect.getsource(mod) for mod in (_generated_fast, fast_kernel))
+    digest = hashlib.sha256(source.encode()).hexdigest()
+    return tuple(numba.njit(cache=True, error_model="numpy")(f) for f in _entry_points(digest))

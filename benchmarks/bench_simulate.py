@@ -1,0 +1,163 @@
+#!/usr/bin/env python3
+"""Simulator speed and accuracy: the fast engine beside the reference engine (issue 7).
+
+    python benchmarks/bench_simulate.py                     # everything (about two minutes)
+    python benchmarks/bench_simulate.py --accuracy-steps 0  # skip the slow tight-tolerance reference run
+
+Prints, for the normal gait on one thread: simulated steps per second and microseconds per right-hand-side
+evaluation (integration time / evaluations, integrator included) of both engines side by side and their
+ratio; the fast engine's accuracy against a tight-tolerance reference run (step periods, gait-cycle angles);
+the cold start of a fresh process (import + first simulation, compiled kernels loaded from numba's cache);
+a 21-point severity sweep over 2 processes; peak memory. Then the exact command that produced them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import multiprocessing
+import os
+import resource
+import shlex
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+from pathogait import fast, gaitcycle
+from pathogait import simulate as sim
+from pathogait.presets import build_pathology, knee_extension_peak_nm
+from pathogait.simulate import SimulationOptions, simulate
+
+COLD = ("import time, resource; t = time.perf_counter(); from pathogait.simulate import simulate; r = simulate(); "
+        "print(time.perf_counter() - t, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, r.status.value)")
+
+
+class _Counter:
+    """Counts the reference engine's right-hand-side evaluations and its integration time (s)."""
+
+    def __init__(self):
+        self.nfev, self.seconds, self._solve = 0, 0.0, sim.solve_ivp
+
+    def __call__(self, *args, **kwargs):
+        t = time.perf_counter()
+        sol = self._solve(*args, **kwargs)
+        self.seconds += time.perf_counter() - t
+        self.nfev += sol.nfev
+        return sol
+
+
+def _fast_counts(steps: int):
+    """(steps/s, µs per RHS evaluation) of the fast engine over ``steps`` steps, best of 5 runs."""
+    options = SimulationOptions(engine="fast", max_steps=steps, stop_on_convergence=False)
+    simulate(options=options)  # load the compiled kernels
+    nfev, seconds, original = [0], [0.0], fast.integrate_step
+
+    def counting(*args):
+        t = time.perf_counter()
+        step = original(*args)
+        seconds[0] += time.perf_counter() - t
+        nfev[0] += step.nfev
+        return step
+
+    best = np.inf
+    fast.integrate_step = counting
+    try:
+        for _ in range(5):
+            nfev[0], seconds[0] = 0, 0.0
+            t = time.perf_counter()
+            simulate(options=options)
+            wall = time.perf_counter() - t
+            if wall < best:
+                best, per_eval = wall, seconds[0] / nfev[0]
+    finally:
+        fast.integrate_step = original
+    return steps / best, per_eval * 1e6
+
+
+def _reference_counts(steps: int):
+    counter = _Counter()
+    sim.solve_ivp = counter
+    try:
+        t = time.perf_counter()
+        simulate(options=SimulationOptions(engine="reference", max_steps=steps, stop_on_convergence=False))
+        wall = time.perf_counter() - t
+    finally:
+        sim.solve_ivp = counter._solve
+    return steps / wall, counter.seconds / counter.nfev * 1e6
+
+
+def _accuracy(steps: int):
+    """Largest step-period and gait-cycle-angle differences of the fast engine from a tight reference run."""
+    opts = dict(max_steps=steps, stop_on_convergence=False)
+    tight = simulate(options=SimulationOptions(engine="reference", rtol=1e-11, atol=1e-12, **opts))
+    out = simulate(options=SimulationOptions(engine="fast", **opts))
+    d_period = max(abs(a.duration_s - b.duration_s) for a, b in zip(tight.steps, out.steps))
+    d_angle = 0.0
+    for side in ("right", "left"):
+        ca, cb = gaitcycle.leg_cycle(tight, side), gaitcycle.leg_cycle(out, side)
+        for key in ("hip_flexion_deg", "knee_flexion_deg", "ankle_dorsiflexion_deg"):
+            d_angle = max(d_angle, float(np.max(np.abs(ca.curves[key] - cb.curves[key]))))
+    return d_period, d_angle, out.steps[-1].duration_s
+
+
+def _cold_start():
+    out = subprocess.run([sys.executable, "-c", COLD], capture_output=True, text=True, check=True)
+    seconds, rss, status = out.stdout.split()
+    return float(seconds), float(rss), status
+
+
+def _sweep_point(severity: float, peak: float) -> tuple[str, int]:
+    r = simulate(modifier=build_pathology("poliomyelitis", severity, knee_extension_peak=peak))
+    return r.status.value, len(r.steps)
+
+
+def _sweep(processes: int):
+    """Wall time (s) of a 21-point poliomyelitis severity sweep (simulations only) and the statuses."""
+    peak = knee_extension_peak_nm(simulate())
+    severities = np.linspace(0.0, 100.0, 21)
+    with multiprocessing.get_context("fork").Pool(processes) as pool:
+        pool.starmap(_sweep_point, [(0.0, peak)] * processes)  # start the workers
+        t = time.perf_counter()
+        results = pool.starmap(_sweep_point, [(float(s), peak) for s in severities])
+        wall = time.perf_counter() - t
+    return wall, results
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--steps", type=int, default=40, help="steps per fast-engine run")
+    parser.add_argument("--reference-steps", type=int, default=3, help="steps of the reference run")
+    parser.add_argument("--accuracy-steps", type=int, default=6, help="steps of the accuracy runs (0: skip)")
+    parser.add_argument("--processes", type=int, default=2, help="processes of the severity sweep")
+    args = parser.parse_args()
+    if not fast.AVAILABLE:
+        print(f"fast engine unavailable: {fast.UNAVAILABLE_REASON}")
+        return 1
+    cold_s, cold_rss, cold_status = _cold_start()
+    fast_rate, fast_us = _fast_counts(args.steps)
+    ref_rate, ref_us = _reference_counts(args.reference_steps)
+    print(f"normal gait, one thread         {'fast':>12} {'reference':>12} {'ratio':>8}")
+    print(f"simulated steps/s               {fast_rate:12.1f} {ref_rate:12.3f} {fast_rate / ref_rate:8.0f}")
+    print(f"µs per RHS evaluation           {fast_us:12.3f} {ref_us:12.1f} {ref_us / fast_us:8.0f}")
+    if args.accuracy_steps:
+        d_period, d_angle, period = _accuracy(args.accuracy_steps)
+        print(f"accuracy vs reference at rtol 1e-11 ({args.accuracy_steps} steps): step period within {d_period:.2e} s "
+              f"(step {args.accuracy_steps}: {period:.9f} s), gait-cycle angles within {d_angle:.2e} deg")
+    print(f"cold start (fresh process: import + first simulation, cached kernels): {cold_s:.2f} s, "
+          f"peak RSS {cold_rss:.0f} MB ({cold_status})")
+    wall, results = _sweep(args.processes)
+    walking = sum(status.startswith("walking") for status, _ in results)
+    print(f"21-point poliomyelitis severity sweep (simulate, {args.processes} processes): {wall:.2f} s "
+          f"({walking} walking, {sum(n for _, n in results)} steps)")
+    children = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+    main_rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print(f"peak RSS: this process {main_rss:.0f} MB, largest child process (sweep worker, cold start) "
+          f"{children:.0f} MB")
+    print(f"cpu: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f} at the end")
+    print("command: " + " ".join(shlex.quote(a) for a in ["python", *sys.argv]))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

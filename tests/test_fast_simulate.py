@@ -1,0 +1,114 @@
+"""Whole walks: the fast engine agrees with the reference engine (steps, impacts, trajectories, failures)."""
+
+import numpy as np
+import pytest
+
+from pathogait import fast, simulate as sim
+from pathogait.control import ControllerGains
+from pathogait.errors import PathogaitError
+from pathogait.gaits import GaitParameters
+from pathogait.pathology import MuscleModifier, Pathology
+from pathogait.simulate import SimulationOptions, simulate
+
+needs_numba = pytest.mark.skipif(not fast.AVAILABLE, reason=f"fast engine unavailable: {fast.UNAVAILABLE_REASON}")
+# poliomyelitis-like: right knee extension capped at 25 N m, hip extensors of both legs at 75 % strength
+WEAK = Pathology((MuscleModifier("knee", "extensor", "right", max_torque_nm=25.0),
+                  MuscleModifier("hip", "extensor", "right", strength=0.75),
+                  MuscleModifier("hip", "extensor", "left", strength=0.75)))
+
+
+def _pair(gait=GaitParameters(), steps=6, modifier=None, gains=ControllerGains(), **fast_options):
+    opts = dict(max_steps=steps, stop_on_convergence=False)
+    ref = simulate(gait, modifier=modifier, gains=gains, options=SimulationOptions(engine="reference", **opts))
+    out = simulate(gait, modifier=modifier, gains=gains, options=SimulationOptions(engine="fast", **opts,
+                                                                                   **fast_options))
+    return ref, out
+
+
+def _assert_walks_agree(ref, out, period_tol, state_tol, torque_tol):
+    assert (out.status, out.message, out.converged, out.period) == (ref.status, ref.message, ref.converged, ref.period)
+    assert len(out.steps) == len(ref.steps)
+    for a, b in zip(ref.steps, out.steps):
+        assert b.stance_side == a.stance_side
+        assert b.duration_s == pytest.approx(a.duration_s, abs=period_tol)
+        assert b.step_length_m == pytest.approx(a.step_length_m, abs=state_tol)
+        np.testing.assert_allclose(b.impulse_ns, a.impulse_ns, atol=100 * state_tol)
+        assert b.trailing_lift_off_m_s == pytest.approx(a.trailing_lift_off_m_s, abs=100 * state_tol)
+        assert b.energy_before_j == pytest.approx(a.energy_before_j, abs=1000 * state_tol)
+        assert b.energy_after_j == pytest.approx(a.energy_after_j, abs=1000 * state_tol)
+        np.testing.assert_allclose(b.peak_torque_nm, a.peak_torque_nm, atol=torque_tol)
+    for a, b in zip(ref.step_starts, out.step_starts):  # post-impact states (q, q̇)
+        np.testing.assert_allclose(b, a, atol=100 * state_tol)
+    ta, tb = ref.trajectory, out.trajectory
+    assert tb.t.shape == ta.t.shape
+    np.testing.assert_allclose(tb.t, ta.t, atol=period_tol)
+    np.testing.assert_array_equal(tb.step, ta.step)
+    np.testing.assert_array_equal(tb.stance_side, ta.stance_side)
+    np.testing.assert_allclose(tb.q, ta.q, atol=state_tol)
+    np.testing.assert_allclose(tb.dq, ta.dq, atol=100 * state_tol)
+    np.testing.assert_allclose(tb.torque_commanded, ta.torque_commanded, atol=torque_tol)
+    np.testing.assert_allclose(tb.torque_applied, ta.torque_applied, atol=torque_tol)
+    np.testing.assert_allclose(tb.grf, ta.grf, atol=10 * torque_tol)
+
+
+@pytest.fixture(scope="module")
+def normal_pair():
+    return _pair()
+
+
+@needs_numba
+def test_normal_gait_agrees_at_default_tolerances(normal_pair):
+    # the fast engine's default tolerances: periods within 1e-7 s, angles within 1e-6 rad
+    _assert_walks_agree(*normal_pair, period_tol=1e-7, state_tol=1e-6, torque_tol=0.05)
+
+
+@needs_numba
+def test_normal_gait_agrees_tightly_at_tight_tolerances(normal_pair):
+    ref, _ = normal_pair
+    out = simulate(options=SimulationOptions(engine="fast", max_steps=6, stop_on_convergence=False,
+                                             fast_rtol=1e-10, fast_atol=1e-11))
+    _assert_walks_agree(ref, out, period_tol=1e-9, state_tol=1e-8, torque_tol=1e-3)
+
+
+@needs_numba
+def test_computed_torque_law_agrees():
+    _assert_walks_agree(*_pair(steps=4, gains=ControllerGains(law="computed_torque")), period_tol=1e-7,
+                        state_tol=1e-6, torque_tol=0.05)
+
+
+@needs_numba
+def test_torque_limited_walk_agrees_to_its_failure():
+    ref, out = _pair(steps=3, modifier=WEAK)
+    assert ref.failure is not None  # this case cannot walk: both engines must find the same failure
+    assert (out.failure.cause, out.failure.step) == (ref.failure.cause, ref.failure.step)
+    assert out.failure.time_s == pytest.approx(ref.failure.time_s, abs=1e-5)
+    ta, tb = ref.trajectory, out.trajectory
+    assert tb.t.shape == ta.t.shape
+    np.testing.assert_allclose(tb.q, ta.q, atol=1e-5)
+    # the capped torque is the cap in both
+    stance = ta.stance_side == "right"
+    assert np.min(tb.torque_applied[stance, 1]) >= -25.0 - 1e-9
+    np.testing.assert_allclose(tb.torque_applied, ta.torque_applied, atol=2.0)
+
+
+@needs_numba
+def test_impossible_gait_fails_the_same_way():
+    ref, out = _pair(GaitParameters(clearance_m=0.8), steps=2)
+    assert (out.status, out.failure.cause, out.failure.step) == (ref.status, ref.failure.cause, ref.failure.step)
+    assert out.failure.time_s == pytest.approx(ref.failure.time_s, abs=1e-6)
+
+
+def test_engine_option_is_validated_by_name():
+    with pytest.raises(PathogaitError, match="engine"):
+        SimulationOptions(engine="turbo")
+
+
+def test_default_engine_is_fast():
+    assert SimulationOptions().engine == "fast"
+
+
+def test_missing_numba_falls_back_to_reference_and_says_so(monkeypatch):
+    monkeypatch.setattr(sim.fast, "AVAILABLE", False)
+    monkeypatch.setattr(sim.fast, "UNAVAILABLE_REASON", "numba is not importable (test)")
+    r = simulate(GaitParameters(clearance_m=0.8), options=SimulationOptions(max_steps=1))
+    assert "[reference engine: numba is not importable (test)]" in r.message
