@@ -109,16 +109,18 @@ def test_changing_preset_and_severity_resimulates(page, server, screenshots, tim
     assert plotted(page) != before
     assert page.errors == [], page.errors
     last = page.evaluate("window.pathogait.timings.at(-1)")
-    timing_log(what="slider release to plots drawn", ms=round(last["ms"]), preset="myelodysplasia",
-               severity=50, status=last["status"], cache="cold")
+    timing_log(what="slider release to plots drawn", ms=round(last["ms"]), server_ms=round(last["serverMs"]),
+               draw_ms=round(last["drawMs"]), preset="myelodysplasia", severity=50, status=last["status"],
+               cache="cold")
     # the superseded 100 % and then 50 % again come from the server's cache: the page's own overhead
     release_slider(page, 100)
     wait_rendered(page, renders + 2)
     release_slider(page, 50)
     wait_rendered(page, renders + 3)
     cached = page.evaluate("window.pathogait.timings.at(-1)")
-    timing_log(what="slider release to plots drawn", ms=round(cached["ms"]), preset="myelodysplasia",
-               severity=50, status=cached["status"], cache="warm")
+    timing_log(what="slider release to plots drawn", ms=round(cached["ms"]), server_ms=round(cached["serverMs"]),
+               draw_ms=round(cached["drawMs"]), preset="myelodysplasia", severity=50, status=cached["status"],
+               cache="warm")
     page.screenshot(path=screenshots / "main-myelodysplasia-50.png", full_page=True)
 
 
