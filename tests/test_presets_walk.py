@@ -1,0 +1,72 @@
+"""Each preset at its paper severity: status, what the muscles delivered, and the paper's claims that hold."""
+
+import numpy as np
+import pytest
+
+from pathogait.analysis import AnalysisRequest, analyse, normal_walk, pathology_for
+from pathogait.claims import REPRODUCED, evaluate
+from pathogait.pathology import classify
+from pathogait.simulate import SimulationOptions, simulate
+from pathogait.sweep import sweep
+
+STEPS = 20
+
+
+@pytest.fixture(scope="module")
+def cases():
+    runs = {"normal": ("normal", 100), "myelodysplasia": ("myelodysplasia", 100),
+            "poliomyelitis": ("poliomyelitis", 50)}
+    return {name: analyse(AnalysisRequest(preset=p, severity_pct=s, max_steps=STEPS)) for name, (p, s) in runs.items()}
+
+
+def test_myelodysplasia_walks_with_quicker_steps(cases):
+    myelo, normal = cases["myelodysplasia"], cases["normal"]
+    assert myelo["status"] == "walking-converged"
+    # weak hip extensors and soleus: the model walks with quicker, slightly shorter-cycle steps
+    assert myelo["spatiotemporal"]["step_time_s"] < normal["spatiotemporal"]["step_time_s"] - 0.01
+    assert myelo["comparison"]["model_normal"]["sagittal_gps"] > 0.5
+
+
+def test_weak_muscles_deliver_their_fraction_of_the_command():
+    request = AnalysisRequest(preset="myelodysplasia", severity_pct=100, max_steps=3)
+    normal = normal_walk(request.gait, request.gains, request.max_steps)
+    result = simulate(modifier=pathology_for(request, normal), options=SimulationOptions(max_steps=3))
+    tr = result.trajectory
+    checked = 0
+    for t_cmd, t_app, side in zip(tr.torque_commanded, tr.torque_applied, tr.stance_side):
+        for i in range(5):
+            joint, action, _ = classify(i, t_cmd[i], side)
+            kept = {("hip", "extensor"): 0.25, ("ankle", "extensor"): 0.90}.get((joint, action), 1.0)
+            assert t_app[i] == pytest.approx(kept * t_cmd[i], abs=1e-9)
+            checked += kept != 1.0
+    assert checked > 100
+
+
+def test_poliomyelitis_at_half_severity_walks_asymmetrically_with_a_flexed_stance_knee(cases):
+    polio = cases["poliomyelitis"]
+    assert polio["status"] == "walking-converged" and polio["period_steps"] == 2
+    verdicts = {v["key"]: v["verdict"] for v in evaluate(cases)}
+    assert verdicts["polio_no_hyperextension"] == REPRODUCED
+    cap = polio["pathology"]["modifiers"][0]["max_torque_nm"]
+    assert np.max(polio["cycle"]["legs"]["right"]["knee_moment_nm"]) <= cap + 1e-9
+
+
+def test_poliomyelitis_at_the_paper_severity_fails_and_says_why():
+    out = analyse(AnalysisRequest(preset="poliomyelitis", severity_pct=100, max_steps=STEPS))
+    assert out["status"] in ("fell", "failed")
+    assert out["failure"]["step"] >= 1 and out["failure"]["cause"] and out["failure"]["message"] in out["message"]
+
+
+def test_hyperextension_loses_ground_contact_at_the_end_of_the_first_step():
+    out = analyse(AnalysisRequest(preset="poliomyelitis_hyperextension", severity_pct=100, max_steps=STEPS))
+    assert out["status"] == "failed" and out["failure"]["cause"] == "flight" and out["failure"]["step"] == 1
+    # nothing is invented for a walk that never completed a cycle
+    assert out["cycle"] is None and out["cycle_note"]
+
+
+def test_severity_sweep_finds_the_polio_threshold():
+    out = sweep(AnalysisRequest(preset="poliomyelitis", max_steps=STEPS), [0, 50, 100])
+    t = out["threshold"]
+    assert [p["walking"] for p in out["points"]] == [True, True, False]
+    assert 50 <= t["walkable_up_to_pct"] < t["fails_at_pct"] <= 100
+    assert t["fails_at_pct"] - t["walkable_up_to_pct"] <= 1
