@@ -9,7 +9,8 @@ ENV PYTHONDONTWRITEBYTECODE=1 \
     PIP_DISABLE_PIP_VERSION_CHECK=1 \
     PATH=/opt/venv/bin:$PATH \
     PATHOGAIT_DATA_DIR=/app/data \
-    PATHOGAIT_FRONTEND_DIR=/app/frontend
+    PATHOGAIT_FRONTEND_DIR=/app/frontend \
+    NUMBA_CACHE_DIR=/var/cache/pathogait/numba
 
 WORKDIR /app
 RUN python3 -m venv /opt/venv
@@ -18,11 +19,13 @@ COPY backend ./backend
 RUN pip install . && rm -rf backend build
 COPY data ./data
 COPY frontend ./frontend
-# Compile and warm what can be (imports, one step of the simulator) so that nothing is fetched or built at run time.
-RUN python -m compileall -q /opt/venv/lib && pathogait simulate --steps 1 > /dev/null
-
-RUN useradd --system --uid 10001 --home-dir /app --shell /usr/sbin/nologin pathogait
+RUN python -m compileall -q /opt/venv/lib \
+    && useradd --system --uid 10001 --home-dir /app --shell /usr/sbin/nologin pathogait \
+    && mkdir -p "$NUMBA_CACHE_DIR" && chown pathogait "$NUMBA_CACHE_DIR"
 USER pathogait
+# Warm what can be cached (compiled simulation kernels, in NUMBA_CACHE_DIR) as the user that runs the server,
+# so that nothing is fetched or compiled at run time.
+RUN pathogait simulate --steps 1 > /dev/null
 
 EXPOSE 8000
 HEALTHCHECK --interval=15s --timeout=5s --start-period=30s --retries=3 \

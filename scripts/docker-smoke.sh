@@ -11,7 +11,11 @@ url=http://127.0.0.1:$port
 
 echo "== build $tag"
 docker build --network host -t "$tag" . | tail -n 3
-cleanup() { docker rm -f "$name" >/dev/null 2>&1 || true; }
+cleanup() {
+  status=$?
+  if [ "$status" -ne 0 ]; then echo "== FAILED (exit $status); container log:"; docker logs "$name" 2>&1 | tail -40; fi
+  docker rm -f "$name" >/dev/null 2>&1 || true
+}
 trap cleanup EXIT
 echo "== run $name on $url"
 docker run -d --network host --name "$name" -e PATHOGAIT_HOST=127.0.0.1 -e PATHOGAIT_PORT="$port" \
