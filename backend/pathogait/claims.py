@@ -113,22 +113,29 @@ def _impulse(case: dict, joint: str, window: str = "cycle") -> float:
     return case["effort"][case["cycle"]["reference_side"]][joint][window]["abs_impulse_nms"]
 
 
+def _polio_pair(cases) -> str:
+    hyper, polio = cases["poliomyelitis_hyperextension"], cases["poliomyelitis"]
+    sigma = hyper["pathology"]["knee_bias_rad"].get(hyper["input"]["side"])
+    return (f"hyperextension at {hyper['severity_pct']:.1f} % (σ = {sigma:+.3f}) vs polio at "
+            f"{polio['severity_pct']:.1f} %")
+
+
 def _less_knee_torque(cases):
     ratio = _impulse(cases["poliomyelitis_hyperextension"], "knee") / _impulse(cases["poliomyelitis"], "knee")
-    return ratio < 0.8, f"affected-knee ∫|τ|dt, σ = −0.15 vs σ = 0.2: ratio {ratio:.2f}"
+    return ratio < 0.8, f"affected-knee ∫|τ|dt, {_polio_pair(cases)}: ratio {ratio:.2f}"
 
 
 def _less_hip_torque_mid_cycle(cases):
     a = sum(_impulse(cases["poliomyelitis_hyperextension"], "hip", w) for w in ("MSt", "TSt", "PSw", "ISw"))
     b = sum(_impulse(cases["poliomyelitis"], "hip", w) for w in ("MSt", "TSt", "PSw", "ISw"))
-    return a < b, f"affected-hip ∫|τ|dt over MSt–ISw: {a:.1f} vs {b:.1f} N m s (ratio {a / b:.2f})"
+    return a < b, f"affected-hip ∫|τ|dt over MSt–ISw, {_polio_pair(cases)}: {a:.1f} vs {b:.1f} N m s (ratio {a / b:.2f})"
 
 
 def _less_effort(cases):
     joints = ("hip", "knee", "ankle")
     a = sum(_impulse(cases["poliomyelitis_hyperextension"], j) for j in joints)
     b = sum(_impulse(cases["poliomyelitis"], j) for j in joints)
-    return a < 0.9 * b, f"affected-leg total ∫|τ|dt: {a:.1f} vs {b:.1f} N m s (ratio {a / b:.2f})"
+    return a < 0.9 * b, f"affected-leg total ∫|τ|dt, {_polio_pair(cases)}: {a:.1f} vs {b:.1f} N m s (ratio {a / b:.2f})"
 
 
 def _hyper_walks(cases):
