@@ -16,11 +16,11 @@ the code short; tests/test_fast_kernel.py checks it against the readable modules
 
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
 import sympy as sp
+from codegen_cli import run
 from sympy.printing.pycode import PythonCodePrinter
 
 OUT = Path(__file__).resolve().parents[1] / "backend" / "pathogait" / "_generated_fast.py"
@@ -147,21 +147,7 @@ def generate() -> str:
 
 
 def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--check", action="store_true", help="only check that the committed module is current")
-    parser.add_argument("--out", type=Path, default=OUT, help="where to write the module")
-    args = parser.parse_args()
-    code = generate()
-    if args.check:
-        current = args.out.read_text() if args.out.exists() else ""
-        if current != code:
-            print(f"{args.out} is out of date: run scripts/generate_fast.py", file=sys.stderr)
-            return 1
-        print(f"{args.out} is current")
-        return 0
-    args.out.write_text(code)
-    print(f"wrote {args.out}")
-    return 0
+    return run(generate, OUT, __doc__, "scripts/generate_fast.py")
 
 
 if __name__ == "__main__":
