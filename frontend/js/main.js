@@ -204,8 +204,8 @@ async function boot() {
   sweep.setInputs(page.state.sweep, maxSeverity);
   sweep.ran = page.state.sweep.run;
   sweep.concurrency = Math.max(1, Math.min(4, health.workers || 2));
+  await sweep.draw();
   sweep.bindClicks();
-  sweep.draw();
   syncURL();
   await renderEmpty(page.state, page.presets, "Simulating…", await refsOf(page.state));
   runner.schedule(page.state, { immediate: true });

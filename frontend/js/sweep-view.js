@@ -63,9 +63,10 @@ export class SweepView {
     else bar.value = done;
   }
 
+  /** Redraw the plots and the threshold sentence; resolves when the plots are drawn. */
   draw() {
     const max = this.maxSeverity ?? 100;
-    renderSweepPlots($("plot-sweep-gps"), $("plot-sweep-effort"), this.points, this.threshold, max);
+    const drawn = renderSweepPlots($("plot-sweep-gps"), $("plot-sweep-effort"), this.points, this.threshold, max);
     const t = this.threshold;
     let text = "";
     if (t) {
@@ -76,6 +77,7 @@ export class SweepView {
       text = `Walkable threshold: ${up}; ${fails} (${how})${t.monotone ? "" : "; not monotone: walks again above a failure"}.`;
     }
     $("sweep-threshold").textContent = text;
+    return drawn;
   }
 
   async run() {
@@ -138,7 +140,7 @@ export class SweepView {
     this.setBusy(false, "Sweep cancelled.");
   }
 
-  /** A click on a sweep point opens that severity in the main view. */
+  /** A click on a sweep point opens that severity in the main view (call once the plots exist). */
   bindClicks() {
     for (const id of ["plot-sweep-gps", "plot-sweep-effort"]) {
       $(id).on?.("plotly_click", (event) => {

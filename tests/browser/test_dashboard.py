@@ -28,11 +28,11 @@ NORMAL = "preset=normal&steps=10"
 FALLING = "preset=myelodysplasia&severity=111&steps=10"
 
 
-def wait_rendered(page, count: int = 1) -> None:
+def wait_rendered(page, count: int = 1, timeout: float = SIM_WAIT_MS) -> None:
     """Until the page has drawn `count` results and no request is in flight."""
     page.wait_for_function(
         "n => Number(document.body.dataset.renders) >= n && document.body.dataset.busy === 'false'",
-        arg=count, timeout=SIM_WAIT_MS)
+        arg=count, timeout=timeout)
 
 
 def open_dashboard(page, server: str, query: str) -> None:
@@ -250,8 +250,21 @@ def test_severity_sweep_plots_gps_effort_and_threshold(page, server, screenshots
     assert {"effort-total", "effort-hip", "effort-knee", "effort-ankle"} <= set(effort)
     assert page.inner_text("#sweep-threshold").startswith("Walkable threshold:")
     assert "sweep=1" in page.url
-    assert page.errors == [], page.errors
     page.locator("#sweep").screenshot(path=screenshots / "severity-sweep.png")
+    # a click on a walking point (inside the plot area, not 50 % already shown) opens it in the main view
+    renders = int(page.get_attribute("body", "data-renders"))
+    page.locator("#plot-sweep-gps").scroll_into_view_if_needed()
+    target, x, y = page.evaluate("""() => {
+        const gd = document.getElementById('plot-sweep-gps'), xa = gd._fullLayout.xaxis, ya = gd._fullLayout.yaxis;
+        const t = gd.data.find(d => d.meta === 'gps'), box = gd.getBoundingClientRect();
+        const i = t.x.findLastIndex(v => v > 0 && v !== 50);
+        return [t.x[i], box.left + xa._offset + xa.l2p(t.x[i]), box.top + ya._offset + ya.l2p(t.y[i])];
+    }""")
+    page.mouse.move(x, y)
+    page.mouse.click(x, y)
+    wait_rendered(page, renders + 1, timeout=120_000)  # the point was simulated (cached) by the sweep
+    assert page.input_value("#severity") == f"{target:g}" and f"severity={target:g}" in page.url
+    assert page.errors == [], page.errors
 
 
 def test_controls_are_labelled_and_keyboard_reachable_and_projector_mode(page, server, screenshots):
