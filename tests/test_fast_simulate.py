@@ -66,8 +66,28 @@ def test_normal_gait_agrees_at_default_tolerances(normal_pair):
 def test_normal_gait_agrees_tightly_at_tight_tolerances(normal_pair):
     ref, _ = normal_pair
     out = simulate(options=SimulationOptions(engine="fast", max_steps=6, stop_on_convergence=False,
-                                             fast_rtol=1e-10, fast_atol=1e-11))
+                                             surface_rtol=1e-11, surface_atol=1e-12))
     _assert_walks_agree(ref, out, period_tol=1e-9, state_tol=1e-8, torque_tol=1e-3)
+
+
+@needs_numba
+@pytest.mark.parametrize("law", ["slotine_li", "computed_torque"])
+def test_sliding_surface_and_full_state_integrations_agree(law):
+    # without muscle limits the fast engine integrates q̇ = q̇r(q, t) alone; the full state must end the same
+    gait, params, gains = GaitParameters(), sim.BipedParameters(), ControllerGains(law=law)
+    options = SimulationOptions(fast_rtol=1e-9, fast_atol=1e-10, surface_rtol=1e-11, surface_atol=1e-12)
+    q0 = sim.initial_configuration(gait, gait.knee_bias_rad, params)
+    dq0 = sim.constrained_velocity(q0, gait, gait.knee_bias_rad, params)
+    targets = sim.ConstraintTargets.for_step(gait, gait.knee_bias_rad)
+    t_max = options.max_step_factor * gait.nominal_step_time_s
+    a, b = (fast.integrate_step(q0, dq0, targets, sim._UNLIMITED, params, gains, options, t_max, surface=surface)
+            for surface in (True, False))
+    assert a.event == b.event == 0 and a.t_end == pytest.approx(b.t_end, abs=1e-7)
+    np.testing.assert_allclose(a.x_end, b.x_end, atol=1e-6)
+    assert a.nfev < b.nfev
+    ts = np.linspace(0.0, a.t_end, 50)
+    for xa, xb in zip(fast.sample(a, ts), fast.sample(b, ts)):  # states, torques, errors, ground reaction
+        np.testing.assert_allclose(xa, xb, atol=1e-3)
 
 
 @needs_numba

@@ -61,24 +61,31 @@ def step_constants(targets: ConstraintTargets, gains: ControllerGains, unlimited
 
 
 def integrate_step(q0: np.ndarray, dq0: np.ndarray, targets: ConstraintTargets, limits: TorqueLimits,
-                   params: BipedParameters, gains: ControllerGains, events: np.ndarray, t_max: float, rtol: float,
-                   atol: float) -> FastStep:
+                   params: BipedParameters, gains: ControllerGains, options, t_max: float,
+                   surface: bool | None = None) -> FastStep:
     """Integrate from (q0, q̇0) until the first terminal event or t_max (s).
 
-    events (4,): hip_min (m), torso_limit (rad), gamma_sigma_min, max_joint_rate (rad/s) (fast_kernel layout).
+    options: the simulate.SimulationOptions (event thresholds, tolerances). surface: integrate q̇ = q̇r(q, t)
+    on the sliding surface (fast_kernel.surface_state) instead of the full state; by default when no muscle
+    limit applies, the only case where the walk stays on the surface. The tolerances are the options'
+    surface_rtol/surface_atol there (they bound q only) and fast_rtol/fast_atol on the full state.
     """
     integrate, _ = fast_ode.kernels()
-    p = np.array(params.vector)
-    w = step_constants(targets, gains, limits.is_unlimited)
     lim = np.array(limits, dtype=float)
-    stats = np.zeros(2, dtype=np.int64)
+    unlimited = bool((lim[:2] == 1.0).all() and np.isinf(lim[2:]).all())  # TorqueLimits.is_unlimited
+    surface = unlimited if surface is None else bool(surface)
+    rtol, atol = (options.surface_rtol, options.surface_atol) if surface else (options.fast_rtol, options.fast_atol)
+    events = np.array([options.hip_min_fraction * params.leg_length_m, options.torso_limit_rad,
+                       options.gamma_sigma_min, options.max_joint_rate])
+    p, w, stats = np.array(params.vector), step_constants(targets, gains, unlimited), np.zeros(2, dtype=np.int64)
     status, event, t_end, x_end, n, seg = integrate(np.concatenate([q0, dq0]), float(t_max), float(rtol),
-                                                    float(atol), p, w, lim, events, stats)
-    return FastStep(int(status), int(event), float(t_end), x_end, (n, seg, p, w, lim), int(stats[0]), int(stats[1]))
+                                                    float(atol), p, w, lim, events, surface, stats)
+    return FastStep(int(status), int(event), float(t_end), x_end, (n, seg, p, w, lim, surface), int(stats[0]),
+                    int(stats[1]))
 
 
 def sample(step: FastStep, ts: np.ndarray):
     """(x (N, 10), commanded and applied torque (N, 5) N m, errors em (N, 4), ground reaction (N, 2) N) at ts (s)."""
     _, sample_kernel = fast_ode.kernels()
-    n, seg, p, w, lim = step.dense
-    return sample_kernel(np.ascontiguousarray(ts, dtype=float), step.x_end, n, seg, p, w, lim)
+    n, seg, p, w, lim, surface = step.dense
+    return sample_kernel(np.ascontiguousarray(ts, dtype=float), step.x_end, n, seg, p, w, lim, surface)

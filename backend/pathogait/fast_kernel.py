@@ -146,11 +146,10 @@ def start_errors(x0, p, w, ws):
 
 
 @jit
-def control_law(t, x, p, w, ws):
-    """Fill e, q̇r, q̈r, s = q̇ − q̇r and a = q̈r − K sat(s/Φ) in ws at time t (s) since the step start;
-    False if Γ is singular."""
-    e, gam, gamd = ws[WS_E], ws[WS_GAM], ws[WS_GAMD]
-    rb, rc, dqr, ddqr, acc, s = ws[WS_RB], ws[WS_RC], ws[WS_DQR], ws[WS_DDQR], ws[WS_ACC], ws[WS_S]
+def reference_velocity(t, x, p, w, ws):
+    """Fill e, Γ, Γ̇, q̇r and the first part [γ̈m − Λ dẽm/dt ; γ̇l] of q̈r's right-hand side in ws at time t (s)
+    since the step start; False if Γ is singular."""
+    e, gam, gamd, rb, rc, dqr = ws[WS_E], ws[WS_GAM], ws[WS_GAMD], ws[WS_RB], ws[WS_RC], ws[WS_DQR]
     constraint_terms(x, p, w[C1], w[C3], w[SIGMA], e, gam, gamd)
     for i in range(4):  # modified errors γm and their rates (control.error_trajectory)
         a, e0, de0, lam = w[ALPHA + i], w[E0 + i], w[DE0 + i], w[LAM + i]
@@ -167,8 +166,17 @@ def control_law(t, x, p, w, ws):
     gl = w[EL0] * math.exp(-a5 * t)
     rb[4] = w[SPEED] + gl
     rc[4] = -a5 * gl
-    if not gamma_solve(gam, rb, dqr):
+    return gamma_solve(gam, rb, dqr)
+
+
+@jit
+def control_law(t, x, p, w, ws):
+    """Fill e, q̇r, q̈r, s = q̇ − q̇r and a = q̈r − K sat(s/Φ) in ws at time t (s) since the step start;
+    False if Γ is singular."""
+    if not reference_velocity(t, x, p, w, ws):
         return False
+    gam, gamd, rc, dqr = ws[WS_GAM], ws[WS_GAMD], ws[WS_RC], ws[WS_DQR]
+    ddqr, acc, s = ws[WS_DDQR], ws[WS_ACC], ws[WS_S]
     for i in range(5):
         for j in range(5):
             rc[i] -= gamd[i, j] * dqr[j]
@@ -231,6 +239,23 @@ def rhs(t, x, p, w, lim, ws, cmd, app, dx):
     for i in range(5):
         dx[i] = x[5 + i]
     return accelerations(t, x, p, w, lim, ws, cmd, app, dx, 5, False)
+
+
+@jit
+def surface_state(t, y, p, w, ws, x):
+    """x = (q, q̇r(q, t)) with q = y[:5]: the state on the sliding surface s = 0; False if Γ is singular.
+
+    Without muscle limits both laws give ṡ = −K sat(s/Φ) − M⁻¹ (C + K_D) s (K_D = 0 for computed torque), and
+    s = 0 at every step start (the modified errors start at zero with zero rate), so the walk stays on the
+    surface: q̇ = q̇r(q, t) is then the whole motion, a non-stiff ODE in q alone."""
+    for i in range(5):
+        x[i] = y[i]
+        x[5 + i] = 0.0  # q̇ does not enter q̇r
+    if not reference_velocity(t, x, p, w, ws):
+        return False
+    for i in range(5):
+        x[5 + i] = ws[WS_DQR][i]
+    return True
 
 
 @jit

@@ -21,7 +21,7 @@ import numpy as np
 
 from . import _generated_fast, fast_kernel
 from .fast_kernel import (accelerations, com_acceleration, event_values, exact_singular_margin, jit, jit_nrt, numba, rhs,
-                          start_errors, workspace)
+                          start_errors, surface_state, workspace)
 
 # Dormand & Prince (1980) RK5(4)7M tableau, error weights and Shampine's dense output (as scipy.integrate.RK45).
 RK_C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0])
@@ -52,12 +52,34 @@ REACHED_END, EVENT, STEP_TOO_SMALL, SINGULAR, TOO_MANY_STEPS = 0, 1, -1, -2, -3
 
 
 @jit
-def _rms(v, scale):
-    """Root mean square of v / scale."""
+def _rms(v, scale, dim):
+    """Root mean square of v / scale over the first dim entries."""
     total = 0.0
-    for i in range(v.size):
+    for i in range(dim):
         total += (v[i] / scale[i]) ** 2
-    return math.sqrt(total / v.size)
+    return math.sqrt(total / dim)
+
+
+@jit
+def _f(surface, t, y, p, w, lim, ws, cmd, app, x, out):
+    """The integrated right-hand side: (q̇, q̈) of the full state, or q̇r(q, t) on the sliding surface."""
+    if not surface:
+        return rhs(t, y, p, w, lim, ws, cmd, app, out)
+    if not surface_state(t, y, p, w, ws, x):
+        return False
+    for i in range(5):
+        out[i], out[5 + i] = x[5 + i], 0.0
+    return True
+
+
+@jit
+def _state(surface, t, y, p, w, ws, x):
+    """The full state (q, q̇) (10,) into x from the integrated one."""
+    if surface:
+        return surface_state(t, y, p, w, ws, x)
+    for i in range(10):
+        x[i] = y[i]
+    return True
 
 
 @jit
@@ -74,15 +96,16 @@ def _dense(seg_t, seg_h, seg_y, seg_q, j, t, out):
 
 
 @jit_nrt
-def _event_at(t, k, j, seg, p, w, ev, ws, x, g):
-    _dense(seg[0], seg[1], seg[2], seg[3], j, t, x)
+def _event_at(t, k, j, seg, p, w, ev, ws, x, g, surface, y):
+    _dense(seg[0], seg[1], seg[2], seg[3], j, t, y)
+    _state(surface, t, y, p, w, ws, x)
     event_values(x, p, w, ev, ws, g)
     exact_singular_margin(ws, ev, g)
     return g[k]
 
 
 @jit_nrt
-def _brent(k, j, a, b, fa, fb, seg, p, w, ev, ws, x, g):
+def _brent(k, j, a, b, fa, fb, seg, p, w, ev, ws, x, g, surface, y):
     """Root of event k on [a, b] along segment j (Brent's method, as scipy.optimize.brentq, xtol = rtol = 4 ε)."""
     xtol = rtol = 4 * EPS
     if fa == 0.0:
@@ -117,7 +140,7 @@ def _brent(k, j, a, b, fa, fb, seg, p, w, ev, ws, x, g):
             spre = scur = sbis
         xpre, fpre = xcur, fcur
         xcur += scur if abs(scur) > delta else (delta if sbis > 0 else -delta)
-        fcur = _event_at(xcur, k, j, seg, p, w, ev, ws, x, g)
+        fcur = _event_at(xcur, k, j, seg, p, w, ev, ws, x, g, surface, y)
     return xcur
 
 
@@ -143,8 +166,9 @@ def _grow(seg, n):
 
 
 @jit_nrt
-def _integrate(x0, t_max, rtol, atol, p, w, lim, ev, stats):
-    """Integrate one step from x0 (10,) until an event or t_max (s). Fills w's step-start errors, and stats
+def _integrate(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats):
+    """Integrate one step from x0 (10,) until an event or t_max (s): the full state, or only q on the sliding
+    surface (fast_kernel.surface_state; valid without muscle limits). Fills w's step-start errors, and stats
     (2,) with the number of right-hand-side evaluations and of rejected steps.
 
     Returns (status, event index or −1, t_end, x_end (10,), number of segments, segments (t_old, h, y_old, Q)).
@@ -155,20 +179,23 @@ def _integrate(x0, t_max, rtol, atol, p, w, lim, ev, stats):
     stats[0], stats[1] = 2, 0
     seg = (np.empty(256), np.empty(256), np.empty((256, 10)), np.empty((256, 10, 4)))
     kst = np.empty((7, 10))
-    y, y_new, tmp, x = x0.copy(), np.empty(10), np.empty(10), np.empty(10)
+    y, y_new, tmp, x, y_try = x0.copy(), np.empty(10), np.empty(10), np.empty(10), np.empty(10)
     g, g_new, g_try = np.empty(5), np.empty(5), np.empty(5)
-    if not rhs(0.0, y, p, w, lim, ws, cmd, app, kst[0]):
-        return SINGULAR, -1, 0.0, y, 0, seg
-    event_values(y, p, w, ev, ws, g)
+    dim = 5 if surface else 10
+    if surface:
+        y[5:] = 0.0
+    if not _f(surface, 0.0, y, p, w, lim, ws, cmd, app, x, kst[0]):
+        return SINGULAR, -1, 0.0, x0, 0, seg
+    event_values(x0, p, w, ev, ws, g)
     exact_singular_margin(ws, ev, g)
     # first step (scipy's select_initial_step, error-estimator order 4)
     scale = atol + np.abs(y) * rtol
-    d0, d1 = _rms(y, scale), _rms(kst[0], scale)
+    d0, d1 = _rms(y, scale, dim), _rms(kst[0], scale, dim)
     h0 = 1e-6 if d0 < 1e-5 or d1 < 1e-5 else 0.01 * d0 / d1
     h0 = min(h0, t_max)
-    if not rhs(h0, y + h0 * kst[0], p, w, lim, ws, cmd, app, tmp):
-        return SINGULAR, -1, 0.0, y, 0, seg
-    d2 = _rms(tmp - kst[0], scale) / h0
+    if not _f(surface, h0, y + h0 * kst[0], p, w, lim, ws, cmd, app, x, tmp):
+        return SINGULAR, -1, 0.0, x0, 0, seg
+    d2 = _rms(tmp - kst[0], scale, dim) / h0
     h1 = max(1e-6, h0 * 1e-3) if d1 <= 1e-15 and d2 <= 1e-15 else (0.01 / max(d1, d2)) ** 0.2
     h_abs = min(100 * h0, h1, t_max)
     t, n = 0.0, 0
@@ -178,25 +205,26 @@ def _integrate(x0, t_max, rtol, atol, p, w, lim, ev, stats):
         rejected = False
         while True:  # one accepted step
             if h_abs < min_step:
-                return STEP_TOO_SMALL, -1, t, y, n, seg
+                _state(surface, t, y, p, w, ws, x)
+                return STEP_TOO_SMALL, -1, t, x, n, seg
             t_new = min(t + h_abs, t_max)
             h = t_new - t
             stats[0] += 6
             for s in range(1, 6):
                 _combine(y, h, RK_A[s], s, kst, tmp)
-                if not rhs(t + RK_C[s] * h, tmp, p, w, lim, ws, cmd, app, kst[s]):
+                if not _f(surface, t + RK_C[s] * h, tmp, p, w, lim, ws, cmd, app, x, kst[s]):
                     return SINGULAR, -1, t, y, n, seg
             _combine(y, h, RK_B, 6, kst, y_new)
-            if not rhs(t_new, y_new, p, w, lim, ws, cmd, app, kst[6]):
+            if not _f(surface, t_new, y_new, p, w, lim, ws, cmd, app, x, kst[6]):
                 return SINGULAR, -1, t, y, n, seg
             err = 0.0
-            for i in range(10):
+            for i in range(dim):
                 e = 0.0
                 for r in range(7):
                     e += kst[r, i] * RK_E[r]
                 e *= h / (atol + max(abs(y[i]), abs(y_new[i])) * rtol)
                 err += e * e
-            err = math.sqrt(err / 10)
+            err = math.sqrt(err / dim)
             if err < 1.0:
                 factor = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err ** -0.2)
                 h_abs *= min(1.0, factor) if rejected else factor
@@ -206,7 +234,8 @@ def _integrate(x0, t_max, rtol, atol, p, w, lim, ev, stats):
             stats[1] += 1
         seg = _grow(seg, n)
         if n >= MAX_SEGMENTS:
-            return TOO_MANY_STEPS, -1, t, y, n, seg
+            _state(surface, t, y, p, w, ws, x)
+            return TOO_MANY_STEPS, -1, t, x, n, seg
         seg[0][n], seg[1][n] = t, h
         seg[2][n] = y
         for i in range(10):
@@ -216,68 +245,84 @@ def _integrate(x0, t_max, rtol, atol, p, w, lim, ev, stats):
                     acc += kst[r, i] * RK_P[r, c]
                 seg[3][n, i, c] = acc
         n += 1
-        event_values(y_new, p, w, ev, ws, g_new)
+        _state(surface, t_new, y_new, p, w, ws, x)
+        event_values(x, p, w, ev, ws, g_new)
         exact_singular_margin(ws, ev, g_new)
         first, t_first = -1, np.inf
         for k in range(5):
             up = g[k] <= 0.0 and g_new[k] >= 0.0
             down = g[k] >= 0.0 and g_new[k] <= 0.0
             if down or (up and k != 0):  # touchdown (k = 0) counts only going down
-                root = _brent(k, n - 1, t, t_new, g[k], g_new[k], seg, p, w, ev, ws, x, g_try)
+                root = _brent(k, n - 1, t, t_new, g[k], g_new[k], seg, p, w, ev, ws, x, g_try, surface, y_try)
                 if root < t_first:
                     first, t_first = k, root
         if first >= 0:
-            _dense(seg[0], seg[1], seg[2], seg[3], n - 1, t_first, x)
+            _dense(seg[0], seg[1], seg[2], seg[3], n - 1, t_first, y_try)
+            _state(surface, t_first, y_try, p, w, ws, x)
             return EVENT, first, t_first, x, n, seg
         t = t_new
         y[:] = y_new
         g[:] = g_new
         kst[0] = kst[6]
         if t >= t_max:
-            return REACHED_END, -1, t, y, n, seg
+            _state(surface, t, y, p, w, ws, x)
+            return REACHED_END, -1, t, x, n, seg
 
 
 @jit_nrt
-def _sample(ts, x_end, n, seg, p, w, lim):
+def _sample(ts, x_end, n, seg, p, w, lim, surface):
     """States, commanded and applied torques (N m), errors em and ground reaction (N) at the times ts (s).
 
     The last sample is x_end (as the reference does with the solver's final state).
     """
     m = len(ts)
-    xs, cmd, app = np.empty((m, 10)), np.empty((m, 5)), np.empty((m, 5))
-    err, grf, ddq = np.empty((m, 4)), np.empty((m, 2)), np.empty(5)
-    ws = workspace()
-    mass = 2 * p[0] + 2 * p[4] + p[8]
+    out = (np.empty((m, 10)), np.empty((m, 5)), np.empty((m, 5)), np.empty((m, 4)), np.empty((m, 2)))
+    ws, scratch = workspace(), np.empty((5, 10))
     j = 0
     for i in range(m):
-        t = ts[i]
-        while j < n - 1 and seg[0][j + 1] < t:
+        while j < n - 1 and seg[0][j + 1] < ts[i]:
             j += 1
-        if i == m - 1:
-            xs[i] = x_end
-        else:
-            _dense(seg[0], seg[1], seg[2], seg[3], j, t, xs[i])
-        accelerations(t, xs[i], p, w, lim, ws, cmd[i], app[i], ddq, 0, True)
-        for c in range(4):
-            err[i, c] = ws[fast_kernel.WS_E][c]
-        ax, ay = com_acceleration(xs[i], ddq, p)
-        grf[i, 0] = mass * ax
-        grf[i, 1] = mass * ay + mass * p[11]
-    return xs, cmd, app, err, grf
+        _sample_at(i, ts[i], j, i == m - 1, x_end, seg[0], seg[1], seg[2], seg[3], p, w, lim, surface, ws, scratch,
+                   *out)
+    return out
+
+
+@jit
+def _sample_at(i, t, j, last, x_end, seg_t, seg_h, seg_y, seg_q, p, w, lim, surface, ws, scratch, xs, cmd, app, err,
+               grf):
+    """Row i of _sample's outputs, at time t on segment j (x_end if last)."""
+    y, x, tc, ta, ddq = scratch[0], scratch[1], scratch[2], scratch[3], scratch[4]
+    if last:
+        for c in range(10):
+            x[c] = x_end[c]
+    else:
+        _dense(seg_t, seg_h, seg_y, seg_q, j, t, y)
+        _state(surface, t, y, p, w, ws, x)
+    accelerations(t, x, p, w, lim, ws, tc, ta, ddq, 0, True)
+    for c in range(10):
+        xs[i, c] = x[c]
+    for c in range(5):
+        cmd[i, c], app[i, c] = tc[c], ta[c]
+    for c in range(4):
+        err[i, c] = ws[fast_kernel.WS_E][c]
+    ax, ay = com_acceleration(x, ddq, p)
+    mass = 2 * p[0] + 2 * p[4] + p[8]
+    grf[i, 0] = mass * ax
+    grf[i, 1] = mass * (ay + p[11])
 
 
 def _entry_points(digest):
     """Cacheable wrappers of _integrate and _sample whose closure holds digest (part of numba's cache key)."""
 
-    def integrate(x0, t_max, rtol, atol, p, w, lim, ev, stats):
+    def integrate(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats):
         if digest == "":
             raise ValueError("kernel digest missing")
-        return _integrate(x0, t_max, rtol, atol, p, w, lim, ev, stats)
+        return _integrate(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats)
 
-    def sample(ts, x_end, n, seg, p, w, lim):
+    def sample(ts, x_end, n, seg, p, w, lim, surface):
         if digest == "":
             raise ValueError("kernel digest missing")
-        return _sample(ts, x_end, n, seg, p, w, lim)
+        return _sample(ts, x_end, n, seg, p, w, lim, surface)
 
     return integrate, sample
 

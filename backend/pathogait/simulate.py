@@ -62,7 +62,8 @@ class SimulationOptions:
     the touchdown separation is a scuff; gamma_sigma_min: smallest singular value of Γ treated as singular;
     max_joint_rate: a joint rate above this (rad/s) is divergence; engine: "fast" (compiled, :mod:`pathogait.fast`;
     without numba it falls back to "reference", saying so in the message) or "reference" (scipy ``solve_ivp``
-    with ``method``, ``rtol``, ``atol``); fast_rtol/fast_atol: the fast engine's tolerances.
+    with ``method``, ``rtol``, ``atol``); fast_rtol/fast_atol: the fast engine's tolerances on the full state,
+    surface_rtol/surface_atol: on q alone, integrated on the sliding surface when no muscle limit applies.
     """
 
     max_steps: int = 40
@@ -83,6 +84,8 @@ class SimulationOptions:
     engine: str = "fast"
     fast_rtol: float = 1e-5
     fast_atol: float = 1e-6
+    surface_rtol: float = 1e-8
+    surface_atol: float = 1e-9
 
     def __post_init__(self) -> None:
         if self.engine not in ENGINES:
@@ -357,10 +360,7 @@ def _integrate_reference(q0, dq0, targets, limits, params, gains, options, t_max
 
 def _integrate_fast(q0, dq0, targets, limits, params, gains, options, t_max) -> _StepRun:
     """The compiled engine (:mod:`pathogait.fast`): the same events and samples as the reference."""
-    events = (options.hip_min_fraction * params.leg_length_m, options.torso_limit_rad, options.gamma_sigma_min,
-              options.max_joint_rate)
-    step = fast.integrate_step(q0, dq0, targets, limits, params, gains, np.array(events), t_max, options.fast_rtol,
-                               options.fast_atol)
+    step = fast.integrate_step(q0, dq0, targets, limits, params, gains, options, t_max)
     if step.failure or not np.all(np.isfinite(step.x_end)):
         cause = "singular" if step.status == fast.SINGULAR else "integration"
         raise _Stop(cause, f"integration failed: {step.failure or 'non-finite state'}", step.t_end)
