@@ -127,7 +127,7 @@ def generate() -> str:
     mirror = [f"    M[{j}, {i}] = M[{i}, {j}]" for i in range(5) for j in range(i + 1, 5)]
     body = "\n\n".join([
         _function("constraint_terms", "x, p, c1, c3, sigma, e, gam, gamd",
-                  "Fill e (7,) = [φ − targets, x3, y_tip, y_hip], Γ (5, 5) and Γ̇ (5, 5) at state x (10,), in place.",
+                  "Fill e (7,) = [φ − targets, x3, y_tip, y_hip], Γ and Γ̇ (5, 5) at state x (10,), in place.",
                   rates + const_rows, constraint_terms(), []),
         _function("mass_and_bias", "x, p, v, M, h, cv",
                   "Fill M(q) (5, 5) kg m^2, h = C(q, q̇) q̇ + G (5,) N m and cv = C(q, q̇) v (5,) N m, in place.",

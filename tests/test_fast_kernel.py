@@ -46,9 +46,12 @@ def test_generated_module_is_current():
 
 def test_tableau_is_scipys_rk45():
     rk = scipy.integrate.RK45
-    for mine, theirs in ((fast_ode.RK_C, rk.C), (fast_ode.RK_A, rk.A), (fast_ode.RK_B, rk.B), (fast_ode.RK_E, rk.E),
-                         (fast_ode.RK_P, rk.P)):
+    for mine, theirs in ((fast_ode.RK_C[:6], rk.C), (fast_ode.RK_A, rk.A), (fast_ode.RK_B, rk.B),
+                         (fast_ode.RK_E, rk.E), (fast_ode.RK_P, rk.P)):
         np.testing.assert_allclose(mine, theirs, rtol=1e-15, atol=1e-15)
+    assert fast_ode.RK_C[6] == 1.0  # the FSAL stage
+    np.testing.assert_array_equal(fast_ode.RK_AB[1:6, :5], rk.A[1:])
+    np.testing.assert_array_equal(fast_ode.RK_AB[6], rk.B)
 
 
 @pytest.mark.parametrize("x", _states(6, 0.5))

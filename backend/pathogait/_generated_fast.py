@@ -9,7 +9,7 @@ import math
 
 
 def constraint_terms(x, p, c1, c3, sigma, e, gam, gamd):
-    """Fill e (7,) = [φ − targets, x3, y_tip, y_hip], Γ (5, 5) and Γ̇ (5, 5) at state x (10,), in place."""
+    """Fill e (7,) = [φ − targets, x3, y_tip, y_hip], Γ and Γ̇ (5, 5) at state x (10,), in place."""
     q1, q2, q3, q4, q5, dq1, dq2, dq3, dq4, dq5 = x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9]
     m_s, l_s, J_s, d_s, m_t, l_t, J_t, d_t, m_b, J_b, d_b, g = p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9], p[10], p[11]
     th1 = q1

@@ -3,7 +3,9 @@
 ``simulate`` keeps everything around the integration (impact, post-step checks, summaries, convergence)
 for both engines; this module only replaces the step's integration and the sampling of its trajectory:
 the controller, muscle limits and forward dynamics of :mod:`pathogait.fast_kernel` integrated by the
-Dormand–Prince 5(4) method of :mod:`pathogait.fast_ode`, all compiled with numba. Without numba
+Dormand–Prince 5(4) method of :mod:`pathogait.fast_ode`, all compiled with numba. A step without muscle
+limits is integrated on the sliding surface s = 0 (q̇ = q̇r(q, t), see fast_kernel.surface_state), where
+the reference's solution stays; a step with limits, in the full state (q, q̇). Without numba
 (``AVAILABLE`` false, ``UNAVAILABLE_REASON`` says why) simulate falls back to the reference engine.
 """
 

@@ -147,8 +147,8 @@ def start_errors(x0, p, w, ws):
 
 @jit
 def reference_velocity(t, x, p, w, ws):
-    """Fill e, Γ, Γ̇, q̇r and the first part [γ̈m − Λ dẽm/dt ; γ̇l] of q̈r's right-hand side in ws at time t (s)
-    since the step start; False if Γ is singular."""
+    """Fill e, Γ, Γ̇, q̇r and [γ̈m − Λ dẽm/dt ; γ̇l] (q̈r's right-hand side before − Γ̇ q̇r) in ws at time t
+    (s) since the step start; False if Γ is singular."""
     e, gam, gamd, rb, rc, dqr = ws[WS_E], ws[WS_GAM], ws[WS_GAMD], ws[WS_RB], ws[WS_RC], ws[WS_DQR]
     constraint_terms(x, p, w[C1], w[C3], w[SIGMA], e, gam, gamd)
     for i in range(4):  # modified errors γm and their rates (control.error_trajectory)

@@ -20,11 +20,11 @@ import math
 import numpy as np
 
 from . import _generated_fast, fast_kernel
-from .fast_kernel import (accelerations, com_acceleration, event_values, exact_singular_margin, jit, jit_nrt, numba, rhs,
-                          start_errors, surface_state, workspace)
+from .fast_kernel import (accelerations, com_acceleration, event_values, exact_singular_margin, jit, jit_nrt, numba,
+                          rhs, start_errors, surface_state, workspace)
 
 # Dormand & Prince (1980) RK5(4)7M tableau, error weights and Shampine's dense output (as scipy.integrate.RK45).
-RK_C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0])
+RK_C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0])  # with the FSAL stage
 RK_A = np.array([
     [0.0, 0.0, 0.0, 0.0, 0.0],
     [1 / 5, 0.0, 0.0, 0.0, 0.0],
@@ -35,6 +35,10 @@ RK_A = np.array([
 ])
 RK_B = np.array([35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84])
 RK_E = np.array([-71 / 57600, 0.0, 71 / 16695, -71 / 1920, 17253 / 339200, -22 / 525, 1 / 40])
+# rows 1..5: the tableau; row 6: the solution weights (stage 6 is f at the new solution)
+RK_AB = np.zeros((7, 6))
+RK_AB[1:6, :5] = RK_A[1:]
+RK_AB[6] = RK_B
 RK_P = np.array([
     [1.0, -8048581381 / 2820520608, 8663915743 / 2820520608, -12715105075 / 11282082432],
     [0.0, 0.0, 0.0, 0.0],
@@ -48,7 +52,7 @@ SAFETY, MIN_FACTOR, MAX_FACTOR = 0.9, 0.2, 10.0
 EPS = float(np.finfo(float).eps)
 MAX_SEGMENTS = 1_000_000  # accepted steps before giving up (the reference has no such limit)
 # integrate's status codes
-REACHED_END, EVENT, STEP_TOO_SMALL, SINGULAR, TOO_MANY_STEPS = 0, 1, -1, -2, -3
+REACHED_END, EVENT, STEP_TOO_SMALL, SINGULAR, TOO_MANY_STEPS, RUNNING = 0, 1, -1, -2, -3, 2
 
 
 @jit
@@ -154,15 +158,25 @@ def _combine(y, h, coef, stages, kst, out):
         out[i] = y[i] + h * acc
 
 
+@jit
+def _copy(src, dst, n):
+    """dst[:n] = src[:n] on flat views (explicit loops compile much faster than numba's slice assignment)."""
+    for i in range(n):
+        dst[i] = src[i]
+
+
 @jit_nrt
 def _grow(seg, n):
     """Double the capacity of the segment store (t_old, h, y_old, Q) when full."""
     if n < seg[0].size:
         return seg
     cap = 2 * seg[0].size
-    t, h, y, q = np.empty(cap), np.empty(cap), np.empty((cap, 10)), np.empty((cap, 10, 4))
-    t[:n], h[:n], y[:n], q[:n] = seg[0][:n], seg[1][:n], seg[2][:n], seg[3][:n]
-    return t, h, y, q
+    new = (np.empty(cap), np.empty(cap), np.empty((cap, 10)), np.empty((cap, 10, 4)))
+    _copy(seg[0], new[0], n)
+    _copy(seg[1], new[1], n)
+    _copy(seg[2].ravel(), new[2].ravel(), 10 * n)
+    _copy(seg[3].ravel(), new[3].ravel(), 40 * n)
+    return new
 
 
 @jit_nrt
@@ -179,44 +193,50 @@ def _integrate(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats):
     stats[0], stats[1] = 2, 0
     seg = (np.empty(256), np.empty(256), np.empty((256, 10)), np.empty((256, 10, 4)))
     kst = np.empty((7, 10))
-    y, y_new, tmp, x, y_try = x0.copy(), np.empty(10), np.empty(10), np.empty(10), np.empty(10)
+    y, y_new, x, y_end = x0.copy(), np.empty(10), np.empty(10), np.empty(10)
     g, g_new, g_try = np.empty(5), np.empty(5), np.empty(5)
     dim = 5 if surface else 10
     if surface:
-        y[5:] = 0.0
-    if not _f(surface, 0.0, y, p, w, lim, ws, cmd, app, x, kst[0]):
-        return SINGULAR, -1, 0.0, x0, 0, seg
+        for i in range(5, 10):
+            y[i] = 0.0
     event_values(x0, p, w, ev, ws, g)
     exact_singular_margin(ws, ev, g)
-    # first step (scipy's select_initial_step, error-estimator order 4)
-    scale = atol + np.abs(y) * rtol
-    d0, d1 = _rms(y, scale, dim), _rms(kst[0], scale, dim)
-    h0 = 1e-6 if d0 < 1e-5 or d1 < 1e-5 else 0.01 * d0 / d1
-    h0 = min(h0, t_max)
-    if not _f(surface, h0, y + h0 * kst[0], p, w, lim, ws, cmd, app, x, tmp):
-        return SINGULAR, -1, 0.0, x0, 0, seg
-    d2 = _rms(tmp - kst[0], scale, dim) / h0
-    h1 = max(1e-6, h0 * 1e-3) if d1 <= 1e-15 and d2 <= 1e-15 else (0.01 / max(d1, d2)) ** 0.2
-    h_abs = min(100 * h0, h1, t_max)
-    t, n = 0.0, 0
-    while True:
+    t, n, h, h0, h_abs, status, first = 0.0, 0, 0.0, 0.0, 0.0, RUNNING, -1
+    scale = np.empty(10)
+    for i in range(10):
+        scale[i] = atol + abs(y[i]) * rtol
+    d0, d1 = _rms(y, scale, dim), 0.0
+    for probe in range(2):  # f(0, y0), then f(h0, y0 + h0 f0) for scipy's select_initial_step (order 4)
+        for i in range(10):
+            y_new[i] = y[i] + h0 * kst[0, i] if probe else y[i]
+        if not _f(surface, h0, y_new, p, w, lim, ws, cmd, app, x, kst[6 * probe]):
+            status = SINGULAR
+            break
+        if probe == 0:
+            d1 = _rms(kst[0], scale, dim)
+            h0 = min(1e-6 if d0 < 1e-5 or d1 < 1e-5 else 0.01 * d0 / d1, t_max)
+    if status == RUNNING:
+        d2 = _rms(kst[6] - kst[0], scale, dim) / h0
+        h1 = max(1e-6, h0 * 1e-3) if d1 <= 1e-15 and d2 <= 1e-15 else (0.01 / max(d1, d2)) ** 0.2
+        h_abs = min(100 * h0, h1, t_max)
+    while status == RUNNING:
         min_step = 10 * (np.nextafter(t, np.inf) - t)
         h_abs = max(h_abs, min_step)
         rejected = False
-        while True:  # one accepted step
+        while True:  # attempts at one step
             if h_abs < min_step:
-                _state(surface, t, y, p, w, ws, x)
-                return STEP_TOO_SMALL, -1, t, x, n, seg
+                status = STEP_TOO_SMALL
+                break
             t_new = min(t + h_abs, t_max)
             h = t_new - t
             stats[0] += 6
-            for s in range(1, 6):
-                _combine(y, h, RK_A[s], s, kst, tmp)
-                if not _f(surface, t + RK_C[s] * h, tmp, p, w, lim, ws, cmd, app, x, kst[s]):
-                    return SINGULAR, -1, t, y, n, seg
-            _combine(y, h, RK_B, 6, kst, y_new)
-            if not _f(surface, t_new, y_new, p, w, lim, ws, cmd, app, x, kst[6]):
-                return SINGULAR, -1, t, y, n, seg
+            for s in range(1, 7):  # stage 6 is the new solution (FSAL)
+                _combine(y, h, RK_AB[s], s, kst, y_new)
+                if not _f(surface, t + RK_C[s] * h, y_new, p, w, lim, ws, cmd, app, x, kst[s]):
+                    status = SINGULAR
+                    break
+            if status != RUNNING:
+                break
             err = 0.0
             for i in range(dim):
                 e = 0.0
@@ -232,41 +252,53 @@ def _integrate(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats):
             h_abs *= max(MIN_FACTOR, SAFETY * err ** -0.2) if err == err else MIN_FACTOR
             rejected = True
             stats[1] += 1
+        if status != RUNNING:
+            break
         seg = _grow(seg, n)
         if n >= MAX_SEGMENTS:
-            _state(surface, t, y, p, w, ws, x)
-            return TOO_MANY_STEPS, -1, t, x, n, seg
-        seg[0][n], seg[1][n] = t, h
-        seg[2][n] = y
-        for i in range(10):
-            for c in range(4):
-                acc = 0.0
-                for r in range(7):
-                    acc += kst[r, i] * RK_P[r, c]
-                seg[3][n, i, c] = acc
+            status = TOO_MANY_STEPS
+            break
+        _store(seg, n, t, h, y, kst)
         n += 1
-        _state(surface, t_new, y_new, p, w, ws, x)
-        event_values(x, p, w, ev, ws, g_new)
-        exact_singular_margin(ws, ev, g_new)
-        first, t_first = -1, np.inf
+        _event_at(t_new, 0, n - 1, seg, p, w, ev, ws, x, g_new, surface, y_end)  # the events at y_new
+        t_first = np.inf
         for k in range(5):
             up = g[k] <= 0.0 and g_new[k] >= 0.0
             down = g[k] >= 0.0 and g_new[k] <= 0.0
             if down or (up and k != 0):  # touchdown (k = 0) counts only going down
-                root = _brent(k, n - 1, t, t_new, g[k], g_new[k], seg, p, w, ev, ws, x, g_try, surface, y_try)
+                root = _brent(k, n - 1, t, t_new, g[k], g_new[k], seg, p, w, ev, ws, x, g_try, surface, y_end)
                 if root < t_first:
                     first, t_first = k, root
+        t = t_first if first >= 0 else t_new
         if first >= 0:
-            _dense(seg[0], seg[1], seg[2], seg[3], n - 1, t_first, y_try)
-            _state(surface, t_first, y_try, p, w, ws, x)
-            return EVENT, first, t_first, x, n, seg
-        t = t_new
-        y[:] = y_new
-        g[:] = g_new
-        kst[0] = kst[6]
-        if t >= t_max:
-            _state(surface, t, y, p, w, ws, x)
-            return REACHED_END, -1, t, x, n, seg
+            status = EVENT
+        else:
+            _copy(y_new, y, 10)
+            _copy(g_new, g, 5)
+            _copy(kst[6], kst[0], 10)
+            if t >= t_max:
+                status = REACHED_END
+    if status == EVENT:
+        _dense(seg[0], seg[1], seg[2], seg[3], n - 1, t, y_end)
+    else:
+        _copy(y, y_end, 10)
+    if not _state(surface, t, y_end, p, w, ws, x):
+        for i in range(10):
+            x[i] = np.nan  # Γ singular there: the status says why
+    return status, first, t, x, n, seg
+
+
+@jit
+def _store(seg, n, t, h, y, kst):
+    """Segment n: start time, step, start state and dense-output coefficients Q = Kᵀ P."""
+    seg[0][n], seg[1][n] = t, h
+    for i in range(10):
+        seg[2][n, i] = y[i]
+        for c in range(4):
+            acc = 0.0
+            for r in range(7):
+                acc += kst[r, i] * RK_P[r, c]
+            seg[3][n, i, c] = acc
 
 
 @jit_nrt
