@@ -219,8 +219,14 @@ def accelerations(t, x, p, w, lim, ws, cmd, app, out, at, with_torque):
             total -= cs[i] + w[KD] * M[i, i] * s[i]
         cmd[i] = total
     if w[UNLIMITED] == 1.0:
+        on_surface = True
         for i in range(5):
             app[i] = cmd[i]
+            on_surface = on_surface and s[i] == 0.0
+        if on_surface:  # applied = M a + C q̇ + G exactly: q̈ = a (the sliding-surface samples)
+            for i in range(5):
+                out[at + i] = acc[i]
+            return True
     else:
         limit(cmd, lim, app)
     for i in range(5):
@@ -293,8 +299,44 @@ def event_values(x, p, w, ev, ws, g):
     g[4] = ev[MAX_RATE] - rate
 
 
-@jit_nrt
+@jit
 def exact_singular_margin(ws, ev, g):
     """Replace a singular-value margin g[3] near zero by σ_min(Γ) − threshold (Γ as left by event_values)."""
     if g[3] <= 0.01 * ev[SIGMA_MIN]:
-        g[3] = np.linalg.svd(np.ascontiguousarray(ws[WS_GAM]))[1][4] - ev[SIGMA_MIN]
+        g[3] = smallest_singular_value(ws[WS_GAM], ws[WS_MAT]) - ev[SIGMA_MIN]
+
+
+@jit
+def smallest_singular_value(a, work):
+    """σ_min of the (5, 5) matrix a by one-sided Jacobi rotations (Hestenes), in work; allocation-free."""
+    for i in range(5):
+        for j in range(5):
+            work[i, j] = a[i, j]
+    for _ in range(60):
+        rotated = False
+        for i in range(4):
+            for j in range(i + 1, 5):
+                alpha = beta = gamma = 0.0
+                for k in range(5):
+                    alpha += work[k, i] * work[k, i]
+                    beta += work[k, j] * work[k, j]
+                    gamma += work[k, i] * work[k, j]
+                if gamma == 0.0 or abs(gamma) <= 1e-16 * math.sqrt(alpha * beta):
+                    continue
+                rotated = True
+                zeta = (beta - alpha) / (2.0 * gamma)
+                t = (1.0 if zeta >= 0.0 else -1.0) / (abs(zeta) + math.sqrt(1.0 + zeta * zeta))
+                c = 1.0 / math.sqrt(1.0 + t * t)
+                s = c * t
+                for k in range(5):
+                    wi, wj = work[k, i], work[k, j]
+                    work[k, i], work[k, j] = c * wi - s * wj, s * wi + c * wj
+        if not rotated:
+            break
+    smallest = np.inf
+    for j in range(5):
+        norm = 0.0
+        for k in range(5):
+            norm += work[k, j] * work[k, j]
+        smallest = min(smallest, math.sqrt(norm))
+    return smallest

@@ -99,7 +99,7 @@ def _dense(seg_t, seg_h, seg_y, seg_q, j, t, out):
                                     + seg_q[j, i, 3] * p4)
 
 
-@jit_nrt
+@jit
 def _event_at(t, k, j, seg, p, w, ev, ws, x, g, surface, y):
     _dense(seg[0], seg[1], seg[2], seg[3], j, t, y)
     _state(surface, t, y, p, w, ws, x)
@@ -108,7 +108,7 @@ def _event_at(t, k, j, seg, p, w, ev, ws, x, g, surface, y):
     return g[k]
 
 
-@jit_nrt
+@jit
 def _brent(k, j, a, b, fa, fb, seg, p, w, ev, ws, x, g, surface, y):
     """Root of event k on [a, b] along segment j (Brent's method, as scipy.optimize.brentq, xtol = rtol = 4 ε)."""
     xtol = rtol = 4 * EPS
@@ -186,46 +186,77 @@ def _integrate(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats):
     (2,) with the number of right-hand-side evaluations and of rejected steps.
 
     Returns (status, event index or −1, t_end, x_end (10,), number of segments, segments (t_old, h, y_old, Q)).
+    This allocates; the steps are taken by the allocation-free _advance (reference counting the arrays of
+    every call would cost about a third of the time), which returns here to enlarge the segment store.
     """
-    ws = workspace()
-    cmd, app = np.empty(5), np.empty(5)
+    ws, cmd, app, kst = workspace(), np.empty(5), np.empty(5), np.empty((7, 10))
+    vec = np.empty((6, 10))  # y, y_new, x, y_end, and g, g_new, g_try in the first 5 entries of rows 4..5
+    y, y_new, x, y_end = vec[0], vec[1], vec[2], vec[3]
+    g, g_new, g_try = vec[4, :5], vec[4, 5:], vec[5, :5]
+    seg = (np.empty(256), np.empty(256), np.empty((256, 10)), np.empty((256, 10, 4)))
+    state = np.zeros(5)  # t, h_abs, number of segments, status, first event
+    _start(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats, ws, cmd, app, kst, y, y_new, x, g, state)
+    while state[3] == RUNNING:
+        seg = _grow(seg, int(state[2]))
+        _advance(t_max, rtol, atol, p, w, lim, ev, surface, stats, ws, cmd, app, kst, y, y_new, x, y_end, g, g_new,
+                 g_try, seg, state)
+    t, n, status, first = state[0], int(state[2]), int(state[3]), int(state[4])
+    if status == EVENT:
+        _dense(seg[0], seg[1], seg[2], seg[3], n - 1, t, y_end)
+    else:
+        _copy(y, y_end, 10)
+    if not _state(surface, t, y_end, p, w, ws, x):
+        for i in range(10):
+            x[i] = np.nan  # Γ singular there: the status says why
+    return status, first, t, x.copy(), n, seg
+
+
+@jit
+def _start(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats, ws, cmd, app, kst, y, y_new, x, g, state):
+    """Step-start errors, events at t = 0, f(0, y0) into kst[0] and the first step size into state (scipy's
+    select_initial_step, error-estimator order 4)."""
     start_errors(x0, p, w, ws)
     stats[0], stats[1] = 2, 0
-    seg = (np.empty(256), np.empty(256), np.empty((256, 10)), np.empty((256, 10, 4)))
-    kst = np.empty((7, 10))
-    y, y_new, x, y_end = x0.copy(), np.empty(10), np.empty(10), np.empty(10)
-    g, g_new, g_try = np.empty(5), np.empty(5), np.empty(5)
     dim = 5 if surface else 10
-    if surface:
-        for i in range(5, 10):
-            y[i] = 0.0
+    for i in range(10):
+        y[i] = 0.0 if surface and i >= 5 else x0[i]
     event_values(x0, p, w, ev, ws, g)
     exact_singular_margin(ws, ev, g)
-    t, n, h, h0, h_abs, status, first = 0.0, 0, 0.0, 0.0, 0.0, RUNNING, -1
-    scale = np.empty(10)
+    state[0], state[2], state[3], state[4] = 0.0, 0, RUNNING, -1
+    scale, diff = kst[5], kst[4]  # stage rows are free until the first step
     for i in range(10):
         scale[i] = atol + abs(y[i]) * rtol
-    d0, d1 = _rms(y, scale, dim), 0.0
-    for probe in range(2):  # f(0, y0), then f(h0, y0 + h0 f0) for scipy's select_initial_step (order 4)
+    h0, d0, d1 = 0.0, _rms(y, scale, dim), 0.0
+    for probe in range(2):  # f(0, y0), then f(h0, y0 + h0 f0)
         for i in range(10):
             y_new[i] = y[i] + h0 * kst[0, i] if probe else y[i]
         if not _f(surface, h0, y_new, p, w, lim, ws, cmd, app, x, kst[6 * probe]):
-            status = SINGULAR
-            break
+            state[3] = SINGULAR
+            return
         if probe == 0:
             d1 = _rms(kst[0], scale, dim)
             h0 = min(1e-6 if d0 < 1e-5 or d1 < 1e-5 else 0.01 * d0 / d1, t_max)
-    if status == RUNNING:
-        d2 = _rms(kst[6] - kst[0], scale, dim) / h0
-        h1 = max(1e-6, h0 * 1e-3) if d1 <= 1e-15 and d2 <= 1e-15 else (0.01 / max(d1, d2)) ** 0.2
-        h_abs = min(100 * h0, h1, t_max)
-    while status == RUNNING:
+    for i in range(10):
+        diff[i] = kst[6, i] - kst[0, i]
+    d2 = _rms(diff, scale, dim) / h0
+    h1 = max(1e-6, h0 * 1e-3) if d1 <= 1e-15 and d2 <= 1e-15 else (0.01 / max(d1, d2)) ** 0.2
+    state[1] = min(100 * h0, h1, t_max)
+
+
+@jit
+def _advance(t_max, rtol, atol, p, w, lim, ev, surface, stats, ws, cmd, app, kst, y, y_new, x, y_end, g, g_new,
+             g_try, seg, state):
+    """Accepted steps until an event, t_max, a failure or a full segment store; state (t, h_abs, segments,
+    status, first event) carries over between calls."""
+    dim = 5 if surface else 10
+    t, h_abs, n = state[0], state[1], int(state[2])
+    while n < seg[0].size:
         min_step = 10 * (np.nextafter(t, np.inf) - t)
         h_abs = max(h_abs, min_step)
         rejected = False
         while True:  # attempts at one step
             if h_abs < min_step:
-                status = STEP_TOO_SMALL
+                state[3] = STEP_TOO_SMALL
                 break
             t_new = min(t + h_abs, t_max)
             h = t_new - t
@@ -233,9 +264,9 @@ def _integrate(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats):
             for s in range(1, 7):  # stage 6 is the new solution (FSAL)
                 _combine(y, h, RK_AB[s], s, kst, y_new)
                 if not _f(surface, t + RK_C[s] * h, y_new, p, w, lim, ws, cmd, app, x, kst[s]):
-                    status = SINGULAR
+                    state[3] = SINGULAR
                     break
-            if status != RUNNING:
+            if state[3] != RUNNING:
                 break
             err = 0.0
             for i in range(dim):
@@ -252,16 +283,15 @@ def _integrate(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats):
             h_abs *= max(MIN_FACTOR, SAFETY * err ** -0.2) if err == err else MIN_FACTOR
             rejected = True
             stats[1] += 1
-        if status != RUNNING:
+        if state[3] != RUNNING:
             break
-        seg = _grow(seg, n)
         if n >= MAX_SEGMENTS:
-            status = TOO_MANY_STEPS
+            state[3] = TOO_MANY_STEPS
             break
         _store(seg, n, t, h, y, kst)
         n += 1
         _event_at(t_new, 0, n - 1, seg, p, w, ev, ws, x, g_new, surface, y_end)  # the events at y_new
-        t_first = np.inf
+        t_first, first = np.inf, -1
         for k in range(5):
             up = g[k] <= 0.0 and g_new[k] >= 0.0
             down = g[k] >= 0.0 and g_new[k] <= 0.0
@@ -269,23 +299,18 @@ def _integrate(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats):
                 root = _brent(k, n - 1, t, t_new, g[k], g_new[k], seg, p, w, ev, ws, x, g_try, surface, y_end)
                 if root < t_first:
                     first, t_first = k, root
-        t = t_first if first >= 0 else t_new
         if first >= 0:
-            status = EVENT
-        else:
-            _copy(y_new, y, 10)
-            _copy(g_new, g, 5)
-            _copy(kst[6], kst[0], 10)
-            if t >= t_max:
-                status = REACHED_END
-    if status == EVENT:
-        _dense(seg[0], seg[1], seg[2], seg[3], n - 1, t, y_end)
-    else:
-        _copy(y, y_end, 10)
-    if not _state(surface, t, y_end, p, w, ws, x):
-        for i in range(10):
-            x[i] = np.nan  # Γ singular there: the status says why
-    return status, first, t, x, n, seg
+            t = t_first
+            state[3], state[4] = EVENT, first
+            break
+        t = t_new
+        _copy(y_new, y, 10)
+        _copy(g_new, g, 5)
+        _copy(kst[6], kst[0], 10)
+        if t >= t_max:
+            state[3] = REACHED_END
+            break
+    state[0], state[1], state[2] = t, h_abs, n
 
 
 @jit
@@ -309,14 +334,20 @@ def _sample(ts, x_end, n, seg, p, w, lim, surface):
     """
     m = len(ts)
     out = (np.empty((m, 10)), np.empty((m, 5)), np.empty((m, 5)), np.empty((m, 4)), np.empty((m, 2)))
-    ws, scratch = workspace(), np.empty((5, 10))
-    j = 0
-    for i in range(m):
-        while j < n - 1 and seg[0][j + 1] < ts[i]:
-            j += 1
-        _sample_at(i, ts[i], j, i == m - 1, x_end, seg[0], seg[1], seg[2], seg[3], p, w, lim, surface, ws, scratch,
-                   *out)
+    _sample_rows(ts, x_end, n, seg[0], seg[1], seg[2], seg[3], p, w, lim, surface, workspace(), np.empty((5, 10)),
+                 *out)
     return out
+
+
+@jit
+def _sample_rows(ts, x_end, n, seg_t, seg_h, seg_y, seg_q, p, w, lim, surface, ws, scratch, xs, cmd, app, err, grf):
+    """The rows of _sample's outputs (allocation-free, so without reference counting)."""
+    j = 0
+    for i in range(len(ts)):
+        while j < n - 1 and seg_t[j + 1] < ts[i]:
+            j += 1
+        _sample_at(i, ts[i], j, i == len(ts) - 1, x_end, seg_t, seg_h, seg_y, seg_q, p, w, lim, surface, ws,
+                   scratch, xs, cmd, app, err, grf)
 
 
 @jit

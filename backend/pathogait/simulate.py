@@ -82,8 +82,8 @@ class SimulationOptions:
     max_joint_rate: float = 60.0
     method: str = "DOP853"
     engine: str = "fast"
-    fast_rtol: float = 1e-5
-    fast_atol: float = 1e-6
+    fast_rtol: float = 1e-9
+    fast_atol: float = 1e-10
     surface_rtol: float = 1e-8
     surface_atol: float = 1e-9
 
