@@ -237,10 +237,20 @@ def test_stick_figure_plays_scrubs_and_names_the_phase(page, server, screenshots
 
 def test_severity_sweep_plots_gps_effort_and_threshold(page, server, screenshots):
     open_dashboard(page, server, "preset=myelodysplasia&severity=50&steps=10&sw_from=0&sw_to=111&sw_step=50")
+    # record every state and progress text the sweep passes through (a fast sweep may finish between polls)
+    page.evaluate("""() => {
+        window.sweepSeen = [];
+        const section = document.getElementById('sweep'), text = document.getElementById('sweep-progress-text');
+        const note = () => window.sweepSeen.push(section.dataset.state + ' | ' + text.textContent);
+        new MutationObserver(records => records.forEach(r => window.sweepSeen.push((r.oldValue || '') + ' |')))
+            .observe(section, {attributes: true, attributeFilter: ['data-state'], attributeOldValue: true});
+        new MutationObserver(note).observe(text, {childList: true, characterData: true, subtree: true});
+    }""")
     page.click("#sweep-run")
-    page.wait_for_function("document.getElementById('sweep').dataset.state === 'running'", timeout=5_000)
-    assert "severities" in page.inner_text("#sweep-progress-text")
     page.wait_for_function("document.getElementById('sweep').dataset.state === 'done'", timeout=SIM_WAIT_MS)
+    seen = page.evaluate("window.sweepSeen")
+    assert any(entry.startswith("running |") for entry in seen), seen  # it showed a running state
+    assert any("running" in entry and "severities" in entry for entry in seen), seen  # with progress text
     assert page.evaluate("document.getElementById('sweep-progress').value") == 4  # 0, 50, 100, 111
     assert "4 severities simulated" in page.inner_text("#sweep-progress-text")
     gps = {t["meta"]: t for t in traces(page, "plot-sweep-gps")}
