@@ -19,6 +19,7 @@ from pathlib import Path
 
 import sympy as sp
 from codegen_cli import run
+from pathogait import model
 from sympy.printing.pycode import PythonCodePrinter
 
 OUT = Path(__file__).resolve().parents[1] / "backend" / "pathogait" / "_generated_dynamics.py"
@@ -30,15 +31,7 @@ m_s, l_s, J_s, d_s, m_t, l_t, J_t, d_t, m_b, J_b, d_b, g = sp.symbols(
 )
 PARAMS = (m_s, l_s, J_s, d_s, m_t, l_t, J_t, d_t, m_b, J_b, d_b, g)
 
-B = sp.Matrix(
-    [
-        [1, 0, 0, 0, 0],
-        [1, 1, 0, 0, 0],
-        [1, 1, 1, 0, 0],
-        [1, 1, 1, 1, 0],
-        [1, 1, 1, 1, -1],
-    ]
-)
+B = sp.Matrix(model.B.astype(int).tolist())  # θ = B q (DESIGN.md §1)
 theta = B * sp.Matrix(q)
 masses = (m_s, m_t, m_b, m_t, m_s)
 inertias = (J_s, J_t, J_b, J_t, J_s)

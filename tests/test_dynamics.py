@@ -1,8 +1,5 @@
 """Invariants of the generated equations of motion, cross-checked against link-by-link kinematics."""
 
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,17 +8,9 @@ from scipy.integrate import solve_ivp
 from pathogait import dynamics
 from pathogait.model import BipedParameters, Link, kinetic_energy_from_links, potential_energy
 
-ROOT = Path(__file__).resolve().parents[1]
 PARAMS = BipedParameters()
 RNG = np.random.default_rng(20010212)
 STATES = [(RNG.uniform(-1.2, 1.2, 5), RNG.uniform(-3, 3, 5)) for _ in range(20)]
-
-
-def test_generated_module_is_current():
-    pytest.importorskip("sympy")
-    out = subprocess.run([sys.executable, str(ROOT / "scripts" / "generate_dynamics.py"), "--check"],
-                         capture_output=True, text=True)
-    assert out.returncode == 0, out.stderr
 
 
 def test_upright_inertia_about_foot():

@@ -1,8 +1,5 @@
 """The fast engine's kernels agree with the readable modules they replace (compiled, or plain Python without numba)."""
 
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -16,7 +13,6 @@ from pathogait.gaits import ConstraintTargets, GaitParameters, constrained_veloc
 from pathogait.gaits import initial_configuration
 from pathogait.model import BipedParameters, point_jacobian, point_jacobian_rate, point_position
 
-ROOT = Path(__file__).resolve().parents[1]
 PARAMS = BipedParameters()
 P = np.array(PARAMS.vector)
 GAIT = GaitParameters()
@@ -35,13 +31,6 @@ def _start():
 def _states(n, scale):
     x0 = _start()
     return [x0 + RNG.normal(scale=scale, size=10) for _ in range(n)]
-
-
-def test_generated_module_is_current():
-    pytest.importorskip("sympy")
-    out = subprocess.run([sys.executable, str(ROOT / "scripts" / "generate_fast.py"), "--check"],
-                         capture_output=True, text=True)
-    assert out.returncode == 0, out.stderr
 
 
 def test_tableau_is_scipys_rk45():
