@@ -11,6 +11,7 @@ reports them as null with a note, never as zero.
 from __future__ import annotations
 
 import dataclasses
+import functools
 from collections.abc import Mapping, Sequence
 from types import MappingProxyType
 
@@ -191,11 +192,16 @@ def compare_curves(a: Mapping[str, np.ndarray], b: Mapping[str, np.ndarray], joi
 
 def normal_gps_distribution(reference: Reference, quantity: str = "angle",
                             joints: Sequence[str] = JOINTS) -> np.ndarray:
-    """Leave-one-out sagittal GPS of each reference subject, (n_subjects,).
+    """Leave-one-out sagittal GPS of each reference subject, (n_subjects,) (read-only; cached per reference).
 
     Each subject's curves (per ``reference.side``; default both sides averaged per subject) are scored
     against the NaN-aware mean of the other subjects. A subject with NaN samples scores NaN.
     """
+    return _normal_gps_distribution(reference, quantity, tuple(joints))
+
+
+@functools.lru_cache(maxsize=16)
+def _normal_gps_distribution(reference: Reference, quantity: str, joints: tuple[str, ...]) -> np.ndarray:
     subjects = [reference.curve(joint, quantity).subjects for joint in joints]
     if any(s is None for s in subjects):
         raise PathogaitError("reference", f"reference '{reference.id}' has no per-subject curves; "
@@ -205,6 +211,7 @@ def normal_gps_distribution(reference: Reference, quantity: str = "angle",
         others = [np.nanmean(np.delete(s, i, axis=0), axis=0) for s in subjects]
         scores[i] = sagittal_gait_profile_score(
             {j: gait_variable_score(s[i], m) for j, s, m in zip(joints, subjects, others)})
+    scores.flags.writeable = False
     return scores
 
 

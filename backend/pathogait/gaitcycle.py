@@ -19,7 +19,7 @@ from types import MappingProxyType
 import numpy as np
 
 from .errors import PathogaitError
-from .model import B, BipedParameters, positions
+from .model import B, BipedParameters, point_positions
 from .pathology import SIDES, other_side
 from .simulate import SimulationResult
 
@@ -130,7 +130,7 @@ def _piecewise(grid, stance_s, parts, which, joint):
 def _events(parts, stance_s, duration, params) -> dict[str, float]:
     """Model events (% of the cycle): toe-off (= opposite contact), feet adjacent in swing, tibia vertical."""
     t1, q1 = parts[1][0], parts[1][1]
-    tip_x = np.array([positions(q, params)["swing_tip"][0] for q in q1])
+    tip_x = point_positions(params.points["swing_tip"], q1)[:, 0]
     theta5 = q1 @ B[4]
     out = {"toe_off": 100 * stance_s / duration, "opposite_contact": 100 * stance_s / duration}
     # both signals rise through zero: the swinging tip passes the stance foot; the shank passes vertical

@@ -162,6 +162,12 @@ def point_jacobian_rate(c: np.ndarray, q: np.ndarray, dq: np.ndarray) -> np.ndar
     return -(unit_vectors(theta) * (c * (B @ dq))) @ B
 
 
+def point_positions(c: np.ndarray, qs: np.ndarray) -> np.ndarray:
+    """Positions (m) of the point with coefficient vector ``c`` at many configurations ``qs`` (n, 5) → (n, 2)."""
+    theta = qs @ B.T
+    return np.stack([-np.sin(theta) @ c, np.cos(theta) @ c], axis=1)
+
+
 def positions(q: np.ndarray, params: BipedParameters) -> dict[str, np.ndarray]:
     """All named points (m, relative to the stance foot), plus ``stance_foot`` at the origin."""
     u = unit_vectors(B @ q)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .gaitcycle import PERCENT, LegCycle
-from .model import BipedParameters, positions
+from .model import BipedParameters, point_positions
 from .simulate import SimulationResult
 
 POINTS = ("stance_foot", "stance_knee", "hip", "torso_top", "swing_knee", "swing_tip")
@@ -19,21 +19,21 @@ def stick_figure(result: SimulationResult, cycle: LegCycle, params: BipedParamet
     """
     tr = result.trajectory
     k_stance, k_swing = cycle.steps
-    foot_x = {k_stance: 0.0, k_swing: result.steps[k_stance].step_length_m}
     times = PERCENT / 100 * cycle.duration_s
-    xs = {name: [] for name in POINTS}
-    ys = {name: [] for name in POINTS}
-    sides = []
-    for t in times:
-        k = k_stance if t <= cycle.stance_s else k_swing
-        local = t if k == k_stance else t - cycle.stance_s
+    xs = {name: np.empty(len(times)) for name in POINTS}
+    ys = {name: np.empty(len(times)) for name in POINTS}
+    sides = np.empty(len(times), dtype=object)
+    foot_x = 0.0
+    for k, in_step, local in ((k_stance, times <= cycle.stance_s, times),
+                              (k_swing, times > cycle.stance_s, times - cycle.stance_s)):
         m = tr.step == k
         t_step = tr.t[m] - tr.t[m][0]
-        q = np.array([np.interp(local, t_step, tr.q[m][:, i]) for i in range(5)])
-        pts = positions(q, params)
+        qs = np.stack([np.interp(local[in_step], t_step, tr.q[m][:, i]) for i in range(5)], axis=1)
         for name in POINTS:
-            xs[name].append(float(pts[name][0] + foot_x[k]))
-            ys[name].append(float(pts[name][1]))
-        sides.append(str(tr.stance_side[m][0]))
-    return {"percent": PERCENT.tolist(), "stance_side": sides,
-            "points": {name: {"x": xs[name], "y": ys[name]} for name in POINTS}}
+            xy = np.zeros((len(qs), 2)) if name == "stance_foot" else point_positions(params.points[name], qs)
+            xs[name][in_step] = xy[:, 0] + foot_x
+            ys[name][in_step] = xy[:, 1]
+        sides[in_step] = str(tr.stance_side[m][0])
+        foot_x = result.steps[k_stance].step_length_m
+    return {"percent": PERCENT.tolist(), "stance_side": sides.tolist(),
+            "points": {name: {"x": xs[name].tolist(), "y": ys[name].tolist()} for name in POINTS}}
