@@ -65,6 +65,13 @@ def normal_walk(gait: GaitParameters, gains: ControllerGains, max_steps: int) ->
     return simulate(gait, gains=gains, options=SimulationOptions(max_steps=max_steps))
 
 
+@lru_cache(maxsize=32)
+def normal_cycles(gait: GaitParameters, gains: ControllerGains, max_steps: int, side: str) -> dict | None:
+    """Both legs' cycles of the normal gait, reference leg ``side`` first (None if it did not walk 3 steps)."""
+    normal = normal_walk(gait, gains, max_steps)
+    return both_legs(normal, side) if normal.walking and len(normal.steps) >= 3 else None
+
+
 def pathology_for(request: AnalysisRequest, normal: SimulationResult) -> Pathology:
     """The request's preset at its severity plus the custom modifiers."""
     peak = knee_extension_peak_nm(normal) if normal.steps else None
@@ -129,7 +136,7 @@ def analyse(request: AnalysisRequest, data_dir=None, params: BipedParameters = B
     except PathogaitError as exc:
         out["cycle_note"] = exc.detail
         return out
-    normal_legs = both_legs(normal, ref_side) if normal.walking and len(normal.steps) >= 3 else None
+    normal_legs = normal_cycles(request.gait, request.gains, request.max_steps, ref_side)
     cycle = legs[ref_side]
     if not result.walking:
         out["cycle_note"] = "the last complete gait cycle before the walk failed"

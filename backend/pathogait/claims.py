@@ -13,6 +13,8 @@ from typing import Callable
 
 import numpy as np
 
+from .simulate import WALKING_STATUSES
+
 REPRODUCED, NOT_REPRODUCED, NOT_ASSESSABLE = "reproduced", "not reproduced", "not assessable"
 
 
@@ -28,7 +30,7 @@ class Claim:
 
 
 def _walks(case: dict) -> bool:
-    return case["status"].startswith("walking") and case["cycle"] is not None
+    return case["status"] in WALKING_STATUSES and case["cycle"] is not None
 
 
 def _leg(case: dict, normal: bool = False) -> dict:

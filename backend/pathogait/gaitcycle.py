@@ -106,16 +106,15 @@ def leg_cycle(result: SimulationResult, side: str, fine_points: int = 1001,
         parts.append((t, q, dq, _leg_signals(q, dq, torque, role)))
     stance_s, swing_s = parts[0][0][-1], parts[1][0][-1]
     duration = stance_s + swing_s
-    fine_t = np.linspace(0.0, duration, fine_points)
+    pct_t, fine_t = PERCENT / 100 * duration, np.linspace(0.0, duration, fine_points)
     curves, torque, rate = {}, {}, {}
-    for joint in ("hip", "knee", "ankle"):
-        for out, which, grid in ((curves, 0, PERCENT / 100 * duration), (torque, 1, fine_t), (rate, 2, fine_t)):
-            out[joint] = _piecewise(grid, stance_s, parts, which, joint)
-    cycle_curves = {f"{j}_flexion_deg" if j != "ankle" else "ankle_dorsiflexion_deg": curves[j] for j in curves}
-    for j in ("hip", "knee", "ankle"):
-        cycle_curves[f"{j}_moment_nm"] = _piecewise(PERCENT / 100 * duration, stance_s, parts, 1, j)
+    for joint, angle, moment in zip(("hip", "knee", "ankle"), ANGLES, MOMENTS):
+        curves[angle] = _piecewise(pct_t, stance_s, parts, 0, joint)
+        curves[moment] = _piecewise(pct_t, stance_s, parts, 1, joint)
+        torque[joint] = _piecewise(fine_t, stance_s, parts, 1, joint)
+        rate[joint] = _piecewise(fine_t, stance_s, parts, 2, joint)
     events = _events(parts, stance_s, duration, params)
-    return LegCycle(side, (k_stance, k_swing), float(stance_s), float(swing_s), cycle_curves, fine_t, torque,
+    return LegCycle(side, (k_stance, k_swing), float(stance_s), float(swing_s), curves, fine_t, torque,
                     rate, events)
 
 

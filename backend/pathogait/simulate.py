@@ -39,6 +39,10 @@ class Status(str, Enum):
     FAILED = "failed"
 
 
+#: Status values of a walk that is still walking (converged or not).
+WALKING_STATUSES = (Status.WALKING_CONVERGED.value, Status.WALKING_NOT_CONVERGED.value)
+
+
 class TorqueModifier(Protocol):
     """What the muscles deliver of the commanded torque (see :mod:`pathogait.pathology`)."""
 
@@ -155,7 +159,7 @@ class SimulationResult:
 
     @property
     def walking(self) -> bool:
-        return self.status in (Status.WALKING_CONVERGED, Status.WALKING_NOT_CONVERGED)
+        return self.status.value in WALKING_STATUSES
 
 
 class _StepRun(NamedTuple):

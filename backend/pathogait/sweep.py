@@ -15,9 +15,7 @@ from typing import Callable, Sequence
 from .analysis import AnalysisRequest, analyse
 from .errors import PathogaitError
 from .presets import PRESETS
-from .simulate import Status
-
-WALKING = (Status.WALKING_CONVERGED.value, Status.WALKING_NOT_CONVERGED.value)
+from .simulate import WALKING_STATUSES as WALKING
 TOLERANCE_PCT = 1.0
 
 Evaluate = Callable[[list[AnalysisRequest]], list[dict]]
