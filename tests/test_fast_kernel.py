@@ -124,3 +124,11 @@ def test_event_values_match_reference_event_functions():
     fk.event_values(x, P, w, ev, ws, g)
     fk.exact_singular_margin(ws, ev, g)
     assert g[3] == pytest.approx(0.0, abs=1e-12)
+
+
+@pytest.mark.parametrize("limits", [LIMITED, TorqueLimits.unlimited()])
+def test_torque_margin_is_positive_exactly_where_the_limits_change_nothing(limits):
+    lim = np.array(limits, dtype=float)
+    for cmd in RNG.normal(0.0, 40.0, size=(400, 5)):
+        unchanged = np.array_equal(apply_limits(cmd, limits), cmd)
+        assert (fk.torque_margin(cmd, lim) > 0.0) == unchanged

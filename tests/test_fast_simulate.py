@@ -4,10 +4,12 @@ import numpy as np
 import pytest
 
 from pathogait import fast, simulate as sim
+from pathogait import fast_kernel as fk
 from pathogait.control import ControllerGains
 from pathogait.errors import PathogaitError
 from pathogait.gaits import GaitParameters
 from pathogait.pathology import MuscleModifier, Pathology
+from pathogait.presets import build_pathology
 from pathogait.simulate import SimulationOptions, simulate
 
 needs_numba = pytest.mark.skipif(not fast.AVAILABLE, reason=f"fast engine unavailable: {fast.UNAVAILABLE_REASON}")
@@ -88,6 +90,50 @@ def test_sliding_surface_and_full_state_integrations_agree(law):
     ts = np.linspace(0.0, a.t_end, 50)
     for xa, xb in zip(fast.sample(a, ts), fast.sample(b, ts)):  # states, torques, errors, ground reaction
         np.testing.assert_allclose(xa, xb, atol=1e-3)
+
+
+def _polio_step(severity_pct=20.0, index=2):
+    """(q0, q̇0, targets, limits, t_max) of step ``index`` of the poliomyelitis preset (right knee cap)."""
+    gait, options = GaitParameters(), SimulationOptions(max_steps=index + 1, stop_on_convergence=False)
+    modifier = build_pathology("poliomyelitis", severity_pct, knee_extension_peak=102.0)
+    walk = simulate(gait, modifier=modifier, options=options)
+    side = walk.steps[index].stance_side
+    x0 = walk.step_starts[index]
+    targets = sim.ConstraintTargets.for_step(gait, modifier.knee_bias(side, gait.knee_bias_rad))
+    return x0[:5], x0[5:], targets, modifier.torque_limits(side), options.max_step_factor * gait.nominal_step_time_s
+
+
+@needs_numba
+def test_limited_step_leaves_the_sliding_surface_only_while_a_limit_binds():
+    # right stance at 20 %: the knee cap binds after impact and releases mid-stance; the default integrates the
+    # surface, then the full state from the binding until s has decayed, then the surface again
+    q0, dq0, targets, limits, t_max = _polio_step()
+    params, gains, options = sim.BipedParameters(), ControllerGains(), SimulationOptions()
+    hybrid, full = (fast.integrate_step(q0, dq0, targets, limits, params, gains, options, t_max, surface=surface)
+                    for surface in (None, False))
+    assert [p.surface for p in hybrid.phases] == [True, False, True] and len(full.phases) == 1
+    assert hybrid.event == full.event == 0 and hybrid.t_end == pytest.approx(full.t_end, abs=1e-7)
+    np.testing.assert_allclose(hybrid.x_end, full.x_end, atol=1e-6)
+    assert hybrid.nfev < 0.9 * full.nfev
+    binds, regained = hybrid.phases[1].t0, hybrid.phases[2].t0
+    ts = np.linspace(0.0, hybrid.t_end, 400)
+    (xa, cmd, app, _, grf), (xb, cmd_b, app_b, _, grf_b) = fast.sample(hybrid, ts), fast.sample(full, ts)
+    np.testing.assert_allclose(xa, xb, atol=1e-5)
+    np.testing.assert_allclose(app, app_b, atol=0.05)
+    np.testing.assert_allclose(grf, grf_b, atol=0.5)
+    changed = np.any(app != cmd, axis=1)
+    assert not changed[ts < binds].any() and changed[(ts > binds) & (ts < binds + 0.01)].all()
+    assert not changed[ts > regained].any()
+    # where it switches to the full state, the commanded torque has just reached a limit
+    commanded = fast.sample(hybrid, np.array([binds, binds + 1e-3]))[1][0]
+    assert fk.torque_margin(commanded, np.array(limits, dtype=float)) == pytest.approx(0.0, abs=1e-6)
+
+
+@needs_numba
+def test_one_sided_weakness_walk_agrees():
+    # poliomyelitis at 20 %: a step fully off the surface, one on it throughout, one that leaves and regains it
+    modifier = build_pathology("poliomyelitis", 20.0, knee_extension_peak=102.0)
+    _assert_walks_agree(*_pair(steps=3, modifier=modifier), period_tol=1e-7, state_tol=1e-6, torque_tol=0.05)
 
 
 @needs_numba

@@ -3,10 +3,15 @@
 ``simulate`` keeps everything around the integration (impact, post-step checks, summaries, convergence)
 for both engines; this module only replaces the step's integration and the sampling of its trajectory:
 the controller, muscle limits and forward dynamics of :mod:`pathogait.fast_kernel` integrated by the
-Dormand–Prince 5(4) method of :mod:`pathogait.fast_ode`, all compiled with numba. A step without muscle
-limits is integrated on the sliding surface s = 0 (q̇ = q̇r(q, t), see fast_kernel.surface_state), where
-the reference's solution stays; a step with limits, in the full state (q, q̇). Without numba
-(``AVAILABLE`` false, ``UNAVAILABLE_REASON`` says why) simulate falls back to the reference engine.
+Dormand–Prince 5(4) method of :mod:`pathogait.fast_ode`, all compiled with numba.
+
+Every step starts on the sliding surface s = 0, and both laws keep it there while the applied torque is the
+commanded one: the motion is then q̇ = q̇r(q, t) (fast_kernel.surface_state), a non-stiff ODE in q alone.
+A step is therefore integrated on the surface until a muscle limit starts to bind (fast_kernel.limit_margin,
+watched at steps of at most ``SimulationOptions.limit_watch_step_s``), and in the full state (q, q̇) from
+there on — stiff (Slotine–Li damping, eigenvalues near −3000 1/s), so about twenty times the work per
+second. Without numba (``AVAILABLE`` false, ``UNAVAILABLE_REASON`` says why) simulate falls back to the
+reference engine.
 """
 
 from __future__ import annotations
@@ -33,15 +38,27 @@ FAILURES = {
 }
 
 
+class Phase(NamedTuple):
+    """One integration of a step: start time (s), number of segments and segment store of fast_ode, and
+    whether it ran on the sliding surface."""
+
+    t0: float
+    n: int
+    segments: tuple
+    surface: bool
+
+
 class FastStep(NamedTuple):
     """One integrated step: status (fast_ode codes), index of the event that ended it (−1: none), end time (s)
-    and state (10,), the dense output for :func:`sample`, and right-hand-side evaluations and rejected steps."""
+    and state (10,), its phases (one, or surface then full state) and the kernel's per-step arrays (p, w, lim)
+    for :func:`sample`, and right-hand-side evaluations and rejected steps."""
 
     status: int
     event: int
     t_end: float
     x_end: np.ndarray
-    dense: tuple
+    phases: tuple[Phase, ...]
+    arrays: tuple
     nfev: int
     rejected: int
 
@@ -67,27 +84,42 @@ def integrate_step(q0: np.ndarray, dq0: np.ndarray, targets: ConstraintTargets, 
                    surface: bool | None = None) -> FastStep:
     """Integrate from (q0, q̇0) until the first terminal event or t_max (s).
 
-    options: the simulate.SimulationOptions (event thresholds, tolerances). surface: integrate q̇ = q̇r(q, t)
-    on the sliding surface (fast_kernel.surface_state) instead of the full state; by default when no muscle
-    limit applies, the only case where the walk stays on the surface. The tolerances are the options'
-    surface_rtol/surface_atol there (they bound q only) and fast_rtol/fast_atol on the full state.
+    options: the simulate.SimulationOptions (event thresholds, tolerances). surface: None (default) for the
+    surface while no limit binds and the full state while one does (and until s has decayed within the
+    tolerances, fast_ode.SURFACE_REGAINED); True for the surface throughout (exact only without muscle
+    limits), False for the full state throughout. The tolerances are the options'
+    surface_rtol/surface_atol on the surface (they bound q only) and fast_rtol/fast_atol on the full state.
     """
     integrate, _ = fast_ode.kernels()
     lim = np.array(limits, dtype=float)
     unlimited = bool((lim[:2] == 1.0).all() and np.isinf(lim[2:]).all())  # TorqueLimits.is_unlimited
-    surface = unlimited if surface is None else bool(surface)
-    rtol, atol = (options.surface_rtol, options.surface_atol) if surface else (options.fast_rtol, options.fast_atol)
     events = np.array([options.hip_min_fraction * params.leg_length_m, options.torso_limit_rad,
                        options.gamma_sigma_min, options.max_joint_rate])
     p, w, stats = np.array(params.vector), step_constants(targets, gains, unlimited), np.zeros(2, dtype=np.int64)
-    status, event, t_end, x_end, n, seg = integrate(np.concatenate([q0, dq0]), float(t_max), float(rtol),
-                                                    float(atol), p, w, lim, events, surface, stats)
-    return FastStep(int(status), int(event), float(t_end), x_end, (n, seg, p, w, lim, surface), int(stats[0]),
-                    int(stats[1]))
+    watch = surface is None and not unlimited
+    on_surface = surface is not False
+    x, t0, phases, nfev, rejected = np.concatenate([q0, dq0]), 0.0, [], 0, 0
+    while True:
+        rtol, atol = (options.surface_rtol, options.surface_atol) if on_surface else (options.fast_rtol,
+                                                                                       options.fast_atol)
+        h_max = options.limit_watch_step_s if watch and on_surface else np.inf
+        status, event, t_end, x, n, seg = integrate(x, t0, float(t_max), h_max, rtol, atol, p, w, lim, events,
+                                                    on_surface, watch, stats)
+        nfev, rejected = nfev + int(stats[0]), rejected + int(stats[1])
+        if n:
+            phases.append(Phase(t0, n, seg, on_surface))
+        if event not in (fast_ode.LIMIT_BINDS, fast_ode.SURFACE_REGAINED):
+            return FastStep(int(status), int(event), float(t_end), x, tuple(phases), (p, w, lim), nfev, rejected)
+        t0, on_surface = float(t_end), event == fast_ode.SURFACE_REGAINED
 
 
 def sample(step: FastStep, ts: np.ndarray):
-    """(x (N, 10), commanded and applied torque (N, 5) N m, errors em (N, 4), ground reaction (N, 2) N) at ts (s)."""
+    """(x (N, 10), commanded and applied torque (N, 5) N m, errors em (N, 4), ground reaction (N, 2) N) at ts (s),
+    ascending; the last sample is the step's end state."""
     _, sample_kernel = fast_ode.kernels()
-    n, seg, p, w, lim, surface = step.dense
-    return sample_kernel(np.ascontiguousarray(ts, dtype=float), step.x_end, n, seg, p, w, lim, surface)
+    ts = np.ascontiguousarray(ts, dtype=float)
+    starts = [phase.t0 for phase in step.phases[1:]]
+    parts = np.split(ts, np.searchsorted(ts, starts, side="right"))
+    outs = [sample_kernel(part, step.x_end, phase is step.phases[-1], phase.n, phase.segments, *step.arrays,
+                          phase.surface) for part, phase in zip(parts, step.phases)]
+    return tuple(np.concatenate(column) for column in zip(*outs))

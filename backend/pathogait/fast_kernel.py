@@ -240,6 +240,30 @@ def accelerations(t, x, p, w, lim, ws, cmd, app, out, at, with_torque):
 
 
 @jit
+def torque_margin(cmd, lim):
+    """How far (N m) the commanded torques cmd (5,) are from a muscle limit that would change them: per torque,
+    of its sign, the cap less its magnitude, or −|T| where less than full strength is kept (any torque of that
+    sign is then reduced); the smallest over the five, ≤ 0 once a limit binds."""
+    margin = np.inf
+    for i in range(5):
+        torque = cmd[i]
+        if torque >= 0.0:
+            m = -torque if lim[0, i] < 1.0 else lim[2, i] - torque
+        else:
+            m = torque if lim[1, i] < 1.0 else lim[3, i] + torque
+        margin = min(margin, m)
+    return margin
+
+
+@jit
+def limit_margin(t, x, p, w, lim, ws, cmd, app, ddq):
+    """torque_margin of the commanded torques at (t, x) (−1 if Γ or M is singular); cmd, app, ddq (5,): scratch."""
+    if not accelerations(t, x, p, w, lim, ws, cmd, app, ddq, 0, True):
+        return -1.0
+    return torque_margin(cmd, lim)
+
+
+@jit
 def rhs(t, x, p, w, lim, ws, cmd, app, dx):
     """dx = (q̇, q̈) at state x (10,); False if a matrix is singular."""
     for i in range(5):

@@ -20,8 +20,8 @@ import math
 import numpy as np
 
 from . import _generated_fast, fast_kernel
-from .fast_kernel import (accelerations, com_acceleration, event_values, exact_singular_margin, jit, jit_nrt, numba,
-                          rhs, start_errors, surface_state, workspace)
+from .fast_kernel import (accelerations, com_acceleration, event_values, exact_singular_margin, jit, jit_nrt,
+                          limit_margin, numba, rhs, start_errors, surface_state, torque_margin, workspace)
 
 # Dormand & Prince (1980) RK5(4)7M tableau, error weights and Shampine's dense output (as scipy.integrate.RK45).
 RK_C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0])  # with the FSAL stage
@@ -52,6 +52,8 @@ SAFETY, MIN_FACTOR, MAX_FACTOR = 0.9, 0.2, 10.0
 EPS = float(np.finfo(float).eps)
 MAX_SEGMENTS = 1_000_000  # accepted steps before giving up (the reference has no such limit)
 REACHED_END, EVENT, STEP_TOO_SMALL, SINGULAR, TOO_MANY_STEPS, RUNNING = 0, 1, -1, -2, -3, 2  # statuses
+LIMIT_BINDS = 5  # the event after simulate's five: a muscle limit starts to bind (watched on the sliding surface)
+SURFACE_REGAINED = 6  # no limit binds and s is within the tolerances (watched in the full state)
 
 
 @jit
@@ -99,16 +101,25 @@ def _dense(seg_t, seg_h, seg_y, seg_q, j, t, out):
 
 
 @jit
-def _event_at(t, k, j, seg, p, w, ev, ws, x, g, surface, y):
-    _dense(seg[0], seg[1], seg[2], seg[3], j, t, y)
-    _state(surface, t, y, p, w, ws, x)
+def _events(t, x, p, w, lim, ev, ws, g, watch, scratch):
+    """The event values g at the full state x: simulate's five, and the limit margin when watching the
+    sliding surface."""
     event_values(x, p, w, ev, ws, g)
     exact_singular_margin(ws, ev, g)
+    if watch:
+        g[LIMIT_BINDS] = limit_margin(t, x, p, w, lim, ws, scratch[0], scratch[1], scratch[2])
+
+
+@jit
+def _event_at(t, k, j, seg, p, w, lim, ev, ws, x, g, surface, watch, y, scratch):
+    _dense(seg[0], seg[1], seg[2], seg[3], j, t, y)
+    _state(surface, t, y, p, w, ws, x)
+    _events(t, x, p, w, lim, ev, ws, g, watch and surface, scratch)
     return g[k]
 
 
 @jit
-def _brent(k, j, a, b, fa, fb, seg, p, w, ev, ws, x, g, surface, y):
+def _brent(k, j, a, b, fa, fb, seg, p, w, lim, ev, ws, x, g, surface, watch, y, scratch):
     """Root of event k on [a, b] along segment j (Brent's method, as scipy.optimize.brentq, xtol = rtol = 4 ε)."""
     xtol = rtol = 4 * EPS
     if fa == 0.0:
@@ -143,7 +154,7 @@ def _brent(k, j, a, b, fa, fb, seg, p, w, ev, ws, x, g, surface, y):
             spre = scur = sbis
         xpre, fpre = xcur, fcur
         xcur += scur if abs(scur) > delta else (delta if sbis > 0 else -delta)
-        fcur = _event_at(xcur, k, j, seg, p, w, ev, ws, x, g, surface, y)
+        fcur = _event_at(xcur, k, j, seg, p, w, lim, ev, ws, x, g, surface, watch, y, scratch)
     return xcur
 
 
@@ -179,27 +190,33 @@ def _grow(seg, n):
 
 
 @jit_nrt
-def _integrate(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats):
-    """Integrate one step from x0 (10,) until an event or t_max (s): the full state, or only q on the sliding
-    surface (fast_kernel.surface_state; valid without muscle limits). Fills w's step-start errors, and stats
-    (2,) with the number of right-hand-side evaluations and of rejected steps.
+def _integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats):
+    """Integrate one step from x0 (10,) at t0 until an event or t_max (s since the step start), with steps of at
+    most h_max (s): the full state, or only q on the sliding surface (fast_kernel.surface_state; valid while no
+    muscle limit binds). watch: on the surface, also stop when a limit starts to bind (event LIMIT_BINDS, at t0
+    already if it binds there); in the full state, at the end of the first accepted step where no limit binds
+    and every |s_i| is within the tolerance atol + rtol |q̇_i| (event SURFACE_REGAINED). Fills w's step-start errors when t0 = 0, and stats (2,) with the number of
+    right-hand-side evaluations and of rejected steps.
 
     Returns (status, event index or −1, t_end, x_end (10,), number of segments, segments (t_old, h, y_old, Q)).
     This allocates; the steps are taken by the allocation-free _advance (reference counting the arrays of
     every call would cost about a third of the time), which returns here to enlarge the segment store.
     """
-    ws, cmd, app, kst = workspace(), np.empty(5), np.empty(5), np.empty((7, 10))
-    vec = np.empty((6, 10))  # y, y_new, x, y_end, and g, g_new, g_try in the first 5 entries of rows 4..5
+    ws, cmd, app, kst, scratch = workspace(), np.empty(5), np.empty(5), np.empty((7, 10)), np.empty((3, 5))
+    vec = np.empty((7, 10))  # y, y_new, x, y_end, and the event values g, g_new, g_try in rows 4..6
     y, y_new, x, y_end = vec[0], vec[1], vec[2], vec[3]
-    g, g_new, g_try = vec[4, :5], vec[4, 5:], vec[5, :5]
+    g, g_new, g_try = vec[4], vec[5], vec[6]
     seg = (np.empty(256), np.empty(256), np.empty((256, 10)), np.empty((256, 10, 4)))
     state = np.zeros(5)  # t, h_abs, number of segments, status, first event
-    _start(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats, ws, cmd, app, kst, y, y_new, x, g, state)
+    _start(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws, cmd, app, kst, y, y_new, x,
+           g, state, scratch)
     while state[3] == RUNNING:
         seg = _grow(seg, int(state[2]))
-        _advance(t_max, rtol, atol, p, w, lim, ev, surface, stats, ws, cmd, app, kst, y, y_new, x, y_end, g, g_new,
-                 g_try, seg, state)
+        _advance(t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws, cmd, app, kst, y, y_new, x,
+                 y_end, g, g_new, g_try, seg, state, scratch)
     t, n, status, first = state[0], int(state[2]), int(state[3]), int(state[4])
+    if n == 0:
+        return status, first, t, x0.copy(), n, seg  # a limit binds at t0 (or the start failed)
     if status == EVENT:
         _dense(seg[0], seg[1], seg[2], seg[3], n - 1, t, y_end)
     else:
@@ -211,17 +228,21 @@ def _integrate(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats):
 
 
 @jit
-def _start(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats, ws, cmd, app, kst, y, y_new, x, g, state):
-    """Step-start errors, events at t = 0, f(0, y0) into kst[0] and the first step size into state (scipy's
-    select_initial_step, error-estimator order 4)."""
-    start_errors(x0, p, w, ws)
+def _start(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws, cmd, app, kst, y, y_new, x, g,
+           state, scratch):
+    """Step-start errors (at t0 = 0), events at t0, f(t0, y0) into kst[0] and the first step size into state
+    (scipy's select_initial_step, error-estimator order 4)."""
+    if t0 == 0.0:
+        start_errors(x0, p, w, ws)
     stats[0], stats[1] = 2, 0
     dim = 5 if surface else 10
     for i in range(10):
         y[i] = 0.0 if surface and i >= 5 else x0[i]
-    event_values(x0, p, w, ev, ws, g)
-    exact_singular_margin(ws, ev, g)
-    state[0], state[2], state[3], state[4] = 0.0, 0, RUNNING, -1
+    _events(t0, x0, p, w, lim, ev, ws, g, watch and surface, scratch)
+    state[0], state[2], state[3], state[4] = t0, 0, RUNNING, -1
+    if watch and surface and g[LIMIT_BINDS] <= 0.0:
+        state[3], state[4] = EVENT, LIMIT_BINDS
+        return
     scale, diff = kst[5], kst[4]  # stage rows are free until the first step
     for i in range(10):
         scale[i] = atol + abs(y[i]) * rtol
@@ -229,29 +250,29 @@ def _start(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats, ws, cmd, app, k
     for probe in range(2):  # f(0, y0), then f(h0, y0 + h0 f0)
         for i in range(10):
             y_new[i] = y[i] + h0 * kst[0, i] if probe else y[i]
-        if not _f(surface, h0, y_new, p, w, lim, ws, cmd, app, x, kst[6 * probe]):
+        if not _f(surface, t0 + h0, y_new, p, w, lim, ws, cmd, app, x, kst[6 * probe]):
             state[3] = SINGULAR
             return
         if probe == 0:
             d1 = _rms(kst[0], scale, dim)
-            h0 = min(1e-6 if d0 < 1e-5 or d1 < 1e-5 else 0.01 * d0 / d1, t_max)
+            h0 = min(1e-6 if d0 < 1e-5 or d1 < 1e-5 else 0.01 * d0 / d1, t_max - t0)
     for i in range(10):
         diff[i] = kst[6, i] - kst[0, i]
     d2 = _rms(diff, scale, dim) / h0
     h1 = max(1e-6, h0 * 1e-3) if d1 <= 1e-15 and d2 <= 1e-15 else (0.01 / max(d1, d2)) ** 0.2
-    state[1] = min(100 * h0, h1, t_max)
+    state[1] = min(100 * h0, h1, t_max - t0, h_max)
 
 
 @jit
-def _advance(t_max, rtol, atol, p, w, lim, ev, surface, stats, ws, cmd, app, kst, y, y_new, x, y_end, g, g_new,
-             g_try, seg, state):
+def _advance(t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws, cmd, app, kst, y, y_new, x, y_end,
+             g, g_new, g_try, seg, state, scratch):
     """Accepted steps until an event, t_max, a failure or a full segment store; state (t, h_abs, segments,
     status, first event) carries over between calls."""
     dim = 5 if surface else 10
     t, h_abs, n = state[0], state[1], int(state[2])
     while n < seg[0].size:
         min_step = 10 * (np.nextafter(t, np.inf) - t)
-        h_abs = max(h_abs, min_step)
+        h_abs = max(min(h_abs, h_max), min_step)
         rejected = False
         while True:  # attempts at one step
             if h_abs < min_step:
@@ -284,18 +305,20 @@ def _advance(t_max, rtol, atol, p, w, lim, ev, surface, stats, ws, cmd, app, kst
             stats[1] += 1
         if state[3] != RUNNING:
             break
+        regained = watch and not surface and _on_surface(y_new, ws[fast_kernel.WS_S], cmd, lim, rtol, atol)
         if n >= MAX_SEGMENTS:
             state[3] = TOO_MANY_STEPS
             break
         _store(seg, n, t, h, y, kst)
         n += 1
-        _event_at(t_new, 0, n - 1, seg, p, w, ev, ws, x, g_new, surface, y_end)  # the events at y_new
+        _event_at(t_new, 0, n - 1, seg, p, w, lim, ev, ws, x, g_new, surface, watch, y_end, scratch)  # at y_new
         t_first, first = np.inf, -1
-        for k in range(5):
+        for k in range(LIMIT_BINDS + 1 if watch and surface else LIMIT_BINDS):
             up = g[k] <= 0.0 and g_new[k] >= 0.0
             down = g[k] >= 0.0 and g_new[k] <= 0.0
-            if down or (up and k != 0):  # touchdown (k = 0) counts only going down
-                root = _brent(k, n - 1, t, t_new, g[k], g_new[k], seg, p, w, ev, ws, x, g_try, surface, y_end)
+            if down or (up and k != 0 and k != LIMIT_BINDS):  # touchdown and a limit binding count only going down
+                root = _brent(k, n - 1, t, t_new, g[k], g_new[k], seg, p, w, lim, ev, ws, x, g_try, surface, watch,
+                              y_end, scratch)
                 if root < t_first:
                     first, t_first = k, root
         if first >= 0:
@@ -304,12 +327,27 @@ def _advance(t_max, rtol, atol, p, w, lim, ev, surface, stats, ws, cmd, app, kst
             break
         t = t_new
         _copy(y_new, y, 10)
-        _copy(g_new, g, 5)
+        if regained:
+            state[3], state[4] = EVENT, SURFACE_REGAINED
+            break
+        _copy(g_new, g, LIMIT_BINDS + 1)
         _copy(kst[6], kst[0], 10)
         if t >= t_max:
             state[3] = REACHED_END
             break
     state[0], state[1], state[2] = t, h_abs, n
+
+
+@jit
+def _on_surface(y, s, cmd, lim, rtol, atol):
+    """Whether no limit binds (commanded torques cmd) and every |s_i| ≤ atol + rtol |q̇_i| at the full state y:
+    projecting onto s = 0 then moves q̇ by less than one step's tolerated error."""
+    if torque_margin(cmd, lim) <= 0.0:
+        return False
+    for i in range(5):
+        if abs(s[i]) > atol + rtol * abs(y[5 + i]):
+            return False
+    return True
 
 
 @jit
@@ -326,26 +364,27 @@ def _store(seg, n, t, h, y, kst):
 
 
 @jit_nrt
-def _sample(ts, x_end, n, seg, p, w, lim, surface):
+def _sample(ts, x_end, end_last, n, seg, p, w, lim, surface):
     """States, commanded and applied torques (N m), errors em and ground reaction (N) at the times ts (s).
 
-    The last sample is x_end (as the reference does with the solver's final state).
+    With end_last the last sample is x_end (as the reference does with the solver's final state).
     """
     m = len(ts)
     out = (np.empty((m, 10)), np.empty((m, 5)), np.empty((m, 5)), np.empty((m, 4)), np.empty((m, 2)))
-    _sample_rows(ts, x_end, n, seg[0], seg[1], seg[2], seg[3], p, w, lim, surface, workspace(), np.empty((5, 10)),
-                 *out)
+    _sample_rows(ts, x_end, end_last, n, seg[0], seg[1], seg[2], seg[3], p, w, lim, surface, workspace(),
+                 np.empty((5, 10)), *out)
     return out
 
 
 @jit
-def _sample_rows(ts, x_end, n, seg_t, seg_h, seg_y, seg_q, p, w, lim, surface, ws, scratch, xs, cmd, app, err, grf):
+def _sample_rows(ts, x_end, end_last, n, seg_t, seg_h, seg_y, seg_q, p, w, lim, surface, ws, scratch, xs, cmd, app,
+                 err, grf):
     """The rows of _sample's outputs (allocation-free, so without reference counting)."""
     j = 0
     for i in range(len(ts)):
         while j < n - 1 and seg_t[j + 1] < ts[i]:
             j += 1
-        _sample_at(i, ts[i], j, i == len(ts) - 1, x_end, seg_t, seg_h, seg_y, seg_q, p, w, lim, surface, ws,
+        _sample_at(i, ts[i], j, end_last and i == len(ts) - 1, x_end, seg_t, seg_h, seg_y, seg_q, p, w, lim, surface, ws,
                    scratch, xs, cmd, app, err, grf)
 
 
@@ -376,15 +415,15 @@ def _sample_at(i, t, j, last, x_end, seg_t, seg_h, seg_y, seg_q, p, w, lim, surf
 def _entry_points(digest):
     """Cacheable wrappers of _integrate and _sample whose closure holds digest (part of numba's cache key)."""
 
-    def integrate(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats):
+    def integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats):
         if digest == "":
             raise ValueError("kernel digest missing")
-        return _integrate(x0, t_max, rtol, atol, p, w, lim, ev, surface, stats)
+        return _integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats)
 
-    def sample(ts, x_end, n, seg, p, w, lim, surface):
+    def sample(ts, x_end, end_last, n, seg, p, w, lim, surface):
         if digest == "":
             raise ValueError("kernel digest missing")
-        return _sample(ts, x_end, n, seg, p, w, lim, surface)
+        return _sample(ts, x_end, end_last, n, seg, p, w, lim, surface)
 
     return integrate, sample
 

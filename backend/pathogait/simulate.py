@@ -67,7 +67,10 @@ class SimulationOptions:
     max_joint_rate: a joint rate above this (rad/s) is divergence; engine: "fast" (compiled, :mod:`pathogait.fast`;
     without numba it falls back to "reference", saying so in the message) or "reference" (scipy ``solve_ivp``
     with ``method``, ``rtol``, ``atol``); fast_rtol/fast_atol: the fast engine's tolerances on the full state,
-    surface_rtol/surface_atol: on q alone, integrated on the sliding surface when no muscle limit applies.
+    surface_rtol/surface_atol: on q alone, integrated on the sliding surface until a muscle limit binds;
+    limit_watch_step_s: the fast engine's largest step (s) on the surface while a limit could start to bind
+    (a binding is found at the ends of steps: one shorter than this and in between would go unseen, but the
+    commanded torque, smooth on the surface, then exceeds the limit by at most h² |T̈| / 8 ≈ 1e-3 N m).
     """
 
     max_steps: int = 40
@@ -90,6 +93,7 @@ class SimulationOptions:
     fast_atol: float = 1e-10
     surface_rtol: float = 1e-8
     surface_atol: float = 1e-9
+    limit_watch_step_s: float = 1e-3
 
     def __post_init__(self) -> None:
         if self.engine not in ENGINES:
