@@ -8,7 +8,7 @@ Prints, for the normal gait on one thread: simulated steps per second and micros
 evaluation (integration time / evaluations, integrator included) of both engines side by side and their
 ratio; the fast engine's accuracy against a tight-tolerance reference run (step periods, gait-cycle angles);
 the cold start of a fresh process (import + first simulation, compiled kernels loaded from numba's cache);
-a 21-point severity sweep over 2 processes; peak memory. Then the exact command that produced them.
+the 21-point severity sweep of each pathological preset over 2 processes; peak memory. Then the exact command that produced them.
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ import numpy as np
 
 from pathogait import fast, gaitcycle
 from pathogait import simulate as sim
-from pathogait.presets import build_pathology, knee_extension_peak_nm
+from pathogait.presets import PRESETS, build_pathology, knee_extension_peak_nm
 from pathogait.simulate import SimulationOptions, simulate
 
 COLD = ("import time, resource; t = time.perf_counter(); from pathogait.simulate import simulate; r = simulate(); "
@@ -107,21 +107,26 @@ def _cold_start():
     return float(seconds), float(rss), status
 
 
-def _sweep_point(severity: float, peak: float) -> tuple[str, int]:
-    r = simulate(modifier=build_pathology("poliomyelitis", severity, knee_extension_peak=peak))
+def _sweep_point(preset: str, severity: float, peak: float) -> tuple[str, int]:
+    r = simulate(modifier=build_pathology(preset, severity, knee_extension_peak=peak))
     return r.status.value, len(r.steps)
 
 
-def _sweep(processes: int):
-    """Wall time (s) of a 21-point poliomyelitis severity sweep (simulations only) and the statuses."""
+def _sweeps(processes: int) -> dict[str, tuple[float, list]]:
+    """Per pathological preset: wall time (s) of its 21-point severity sweep, 0..100 % (simulations only, one
+    severity per task so that both processes stay busy), and the (status, steps) of each point."""
     peak = knee_extension_peak_nm(simulate())
     severities = np.linspace(0.0, 100.0, 21)
+    out = {}
     with multiprocessing.get_context("fork").Pool(processes) as pool:
-        pool.starmap(_sweep_point, [(0.0, peak)] * processes)  # start the workers
-        t = time.perf_counter()
-        results = pool.starmap(_sweep_point, [(float(s), peak) for s in severities])
-        wall = time.perf_counter() - t
-    return wall, results
+        pool.starmap(_sweep_point, [("normal", 0.0, peak)] * processes)  # start the workers
+        for preset in PRESETS:
+            if preset == "normal":
+                continue
+            t = time.perf_counter()
+            results = pool.starmap(_sweep_point, [(preset, float(s), peak) for s in severities], chunksize=1)
+            out[preset] = time.perf_counter() - t, results
+    return out
 
 
 def main() -> int:
@@ -146,10 +151,10 @@ def main() -> int:
               f"(step {args.accuracy_steps}: {period:.9f} s), gait-cycle angles within {d_angle:.2e} deg")
     print(f"cold start (fresh process: import + first simulation, cached kernels): {cold_s:.2f} s, "
           f"peak RSS {cold_rss:.0f} MB ({cold_status})")
-    wall, results = _sweep(args.processes)
-    walking = sum(status.startswith("walking") for status, _ in results)
-    print(f"21-point poliomyelitis severity sweep (simulate, {args.processes} processes): {wall:.2f} s "
-          f"({walking} walking, {sum(n for _, n in results)} steps)")
+    for preset, (wall, results) in _sweeps(args.processes).items():
+        walking = sum(status.startswith("walking") for status, _ in results)
+        print(f"21-point {preset} severity sweep (simulate, {args.processes} processes): {wall:.2f} s "
+              f"({walking} walking, {sum(n for _, n in results)} steps)")
     children = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
     main_rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     print(f"peak RSS: this process {main_rss:.0f} MB, largest child process (sweep worker, cold start) "

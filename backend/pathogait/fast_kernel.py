@@ -35,10 +35,10 @@ UNLIMITED, SLOTINE_LI = 25, 26  # 1.0: no muscle limit applies; 1.0: Slotine–L
 W_SIZE = 27
 # ev: event thresholds (simulate.SimulationOptions)
 HIP_MIN, TORSO_LIMIT, SIGMA_MIN, MAX_RATE = 0, 1, 2, 3
-# workspace: e (7: errors, x3, swing-tip and hip heights), Γ, Γ̇, LU factors and pivots, M, h = C q̇ + G,
+# workspace: e (7: errors, x3, swing-tip and hip heights), Γ, Γ̇, LDLᵀ factors of M, M, h = C q̇ + G,
 # C s, right-hand sides of q̇r and q̈r, q̇r, q̈r, a = q̈r − K sat(s/Φ), s, spare vector, spare matrix
-WS_E, WS_GAM, WS_GAMD, WS_LU, WS_PIV, WS_M, WS_H, WS_CS = 0, 1, 2, 3, 4, 5, 6, 7
-WS_RB, WS_RC, WS_DQR, WS_DDQR, WS_ACC, WS_S, WS_VEC, WS_MAT = 8, 9, 10, 11, 12, 13, 14, 15
+WS_E, WS_GAM, WS_GAMD, WS_LDL, WS_M, WS_H, WS_CS = 0, 1, 2, 3, 4, 5, 6
+WS_RB, WS_RC, WS_DQR, WS_DDQR, WS_ACC, WS_S, WS_VEC, WS_MAT = 7, 8, 9, 10, 11, 12, 13, 14
 
 
 def jit(func):
@@ -63,51 +63,39 @@ def workspace():
     """Scratch arrays (indices WS_*)."""
     v = np.empty((10, 7))
     m = np.empty((5, 5, 5))
-    return (v[0], m[0], m[1], m[2], np.empty(5, np.int64), m[3], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8],
-            v[9], m[4])
+    return (v[0], m[0], m[1], m[2], m[3], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], m[4])
 
 
 @jit
-def lu_factor(a, lu, piv):
-    """LU with partial pivoting of the (5, 5) matrix a into lu; False if a pivot is exactly zero."""
-    for i in range(5):
-        for j in range(5):
-            lu[i, j] = a[i, j]
-    for k in range(5):
-        p = k
-        big = abs(lu[k, k])
-        for i in range(k + 1, 5):
-            if abs(lu[i, k]) > big:
-                big, p = abs(lu[i, k]), i
-        piv[k] = p
-        if big == 0.0:
+def ldl_factor(a, ldl):
+    """LDLᵀ factors of the symmetric (5, 5) matrix a into ldl (unit L below the diagonal, D on it); False unless
+    every pivot is positive (M is symmetric positive definite)."""
+    for j in range(5):
+        d = a[j, j]
+        for k in range(j):
+            d -= ldl[j, k] * ldl[j, k] * ldl[k, k]
+        if not d > 0.0:
             return False
-        if p != k:
-            for j in range(5):
-                lu[k, j], lu[p, j] = lu[p, j], lu[k, j]
-        inv = 1.0 / lu[k, k]
-        for i in range(k + 1, 5):
-            lu[i, k] *= inv
-            f = lu[i, k]
-            for j in range(k + 1, 5):
-                lu[i, j] -= f * lu[k, j]
+        ldl[j, j] = d
+        for i in range(j + 1, 5):
+            v = a[i, j]
+            for k in range(j):
+                v -= ldl[i, k] * ldl[j, k] * ldl[k, k]
+            ldl[i, j] = v / d
     return True
 
 
 @jit
-def lu_solve(lu, piv, b):
-    """Solve in place with the factors of lu_factor."""
-    for k in range(5):
-        p = piv[k]
-        if p != k:
-            b[k], b[p] = b[p], b[k]
+def ldl_solve(ldl, b):
+    """Solve in place with the factors of ldl_factor."""
     for i in range(5):
-        for j in range(i):
-            b[i] -= lu[i, j] * b[j]
+        for k in range(i):
+            b[i] -= ldl[i, k] * b[k]
+    for i in range(5):
+        b[i] /= ldl[i, i]
     for i in range(4, -1, -1):
-        for j in range(i + 1, 5):
-            b[i] -= lu[i, j] * b[j]
-        b[i] /= lu[i, i]
+        for k in range(i + 1, 5):
+            b[i] -= ldl[k, i] * b[k]
 
 
 @jit
@@ -151,9 +139,11 @@ def reference_velocity(t, x, p, w, ws):
     (s) since the step start; False if Γ is singular."""
     e, gam, gamd, rb, rc, dqr = ws[WS_E], ws[WS_GAM], ws[WS_GAMD], ws[WS_RB], ws[WS_RC], ws[WS_DQR]
     constraint_terms(x, p, w[C1], w[C3], w[SIGMA], e, gam, gamd)
+    a_prev, decay = np.nan, 0.0
     for i in range(4):  # modified errors γm and their rates (control.error_trajectory)
         a, e0, de0, lam = w[ALPHA + i], w[E0 + i], w[DE0 + i], w[LAM + i]
-        decay = math.exp(-a * t)
+        if a != a_prev:  # the rates are usually equal: one exponential
+            a_prev, decay = a, math.exp(-a * t)
         g = decay * ((1.0 + a * t) * e0 + t * de0)
         dg = decay * (de0 * (1.0 - a * t) - a * a * t * e0)
         ddg = decay * (a * a * t * de0 - 2.0 * a * de0 + a * a * a * t * e0 - a * a * e0)
@@ -163,7 +153,7 @@ def reference_velocity(t, x, p, w, ws):
         rb[i] = dg - lam * (e[i] - g)
         rc[i] = ddg - lam * (dem - dg)
     a5 = w[ALPHA + 4]
-    gl = w[EL0] * math.exp(-a5 * t)
+    gl = w[EL0] * (decay if a5 == a_prev else math.exp(-a5 * t))
     rb[4] = w[SPEED] + gl
     rc[4] = -a5 * gl
     return gamma_solve(gam, rb, dqr)
@@ -209,7 +199,7 @@ def accelerations(t, x, p, w, lim, ws, cmd, app, out, at, with_torque):
         for i in range(5):
             out[at + i] = acc[i]
         return True
-    M, h, cs, lu, piv, b = ws[WS_M], ws[WS_H], ws[WS_CS], ws[WS_LU], ws[WS_PIV], ws[WS_VEC]
+    M, h, cs, ldl, b = ws[WS_M], ws[WS_H], ws[WS_CS], ws[WS_LDL], ws[WS_VEC]
     mass_and_bias(x, p, s, M, h, cs)
     for i in range(5):  # T = M a + C q̇ + G, less C s + kd diag(M) s for Slotine–Li (C q̇r = C q̇ − C s)
         total = h[i]
@@ -231,9 +221,9 @@ def accelerations(t, x, p, w, lim, ws, cmd, app, out, at, with_torque):
         limit(cmd, lim, app)
     for i in range(5):
         b[i] = app[i] - h[i]
-    if not lu_factor(M, lu, piv):
+    if not ldl_factor(M, ldl):
         return False
-    lu_solve(lu, piv, b)
+    ldl_solve(ldl, b)
     for i in range(5):
         out[at + i] = b[i]
     return True
