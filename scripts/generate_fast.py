@@ -5,7 +5,8 @@
     python scripts/generate_fast.py --check    # exit 1 if the committed module is out of date
 
 Everything is written in the sines S_i, cosines C_i and rates W_i = θ̇_i of the absolute link angles θ = B q
-(DESIGN.md §1), so each generated function calls sin/cos only ten times. A point P = Σ c_i u(θ_i) has
+(DESIGN.md §1): constraint_terms and com_acceleration call sin/cos ten times each, and constraint_terms stores
+them in ``sc`` for mass_and_bias at the same state (one right-hand-side evaluation needs both). A point P = Σ c_i u(θ_i) has
 ∂/∂θ_i acting as ``D_i f = C_i ∂f/∂S_i − S_i ∂f/∂C_i`` and d/dt as ``Σ_i W_i D_i``. With
 ``a_ij = Σ_k m_k c_ki c_kj`` the equations of motion in absolute angles are
 ``M_θ[i, j] = a_ij cos(θ_i − θ_j) + δ_ij J_i``, velocity terms ``Σ_j a_ij sin(θ_i − θ_j) W_j²`` and gravity
@@ -43,14 +44,19 @@ TIP = (l_s, l_t, 0, -l_t, -l_s)
 HIP = (l_s, l_t, 0, 0, 0)
 TORSO = COM[2]
 
-PRELUDE = [
+UNPACK = [
     "    q1, q2, q3, q4, q5, dq1, dq2, dq3, dq4, dq5 = x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9]",
     "    m_s, l_s, J_s, d_s, m_t, l_t, J_t, d_t, m_b, J_b, d_b, g = "
     "p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9], p[10], p[11]",
+]
+PRELUDE = UNPACK + [
     "    th1 = q1", "    th2 = th1 + q2", "    th3 = th2 + q3", "    th4 = th3 + q4", "    th5 = th4 - q5",
     *[f"    S{i} = math.sin(th{i})" for i in range(1, 6)],
     *[f"    C{i} = math.cos(th{i})" for i in range(1, 6)],
 ]
+TRIG = ", ".join([f"S{i}" for i in range(1, 6)] + [f"C{i}" for i in range(1, 6)])
+STORE_TRIG = [f"    sc[0], sc[1], sc[2], sc[3], sc[4], sc[5], sc[6], sc[7], sc[8], sc[9] = {TRIG}"]
+LOAD_TRIG = UNPACK + [f"    {TRIG} = sc[0], sc[1], sc[2], sc[3], sc[4], sc[5], sc[6], sc[7], sc[8], sc[9]"]
 RATES = ["    W1 = dq1", "    W2 = W1 + dq2", "    W3 = W2 + dq3", "    W4 = W3 + dq4", "    W5 = W4 - dq5"]
 
 
@@ -126,12 +132,15 @@ def generate() -> str:
     const_rows += [f"    gamd[{r}, {j}] = 0.0" for r in (0, 2) for j in range(5)]
     mirror = [f"    M[{j}, {i}] = M[{i}, {j}]" for i in range(5) for j in range(i + 1, 5)]
     body = "\n\n".join([
-        _function("constraint_terms", "x, p, c1, c3, sigma, e, gam, gamd",
-                  "Fill e (7,) = [φ − targets, x3, y_tip, y_hip], Γ and Γ̇ (5, 5) at state x (10,), in place.",
-                  rates + const_rows, constraint_terms(), []),
-        _function("mass_and_bias", "x, p, v, M, h, cv",
-                  "Fill M(q) (5, 5) kg m^2, h = C(q, q̇) q̇ + G (5,) N m and cv = C(q, q̇) v (5,) N m, in place.",
-                  rates + ["    v1, v2, v3, v4, v5 = v[0], v[1], v[2], v[3], v[4]"], mass_and_bias(), mirror),
+        _function("constraint_terms", "x, p, c1, c3, sigma, e, gam, gamd, sc",
+                  "Fill e (7,) = [φ − targets, x3, y_tip, y_hip], Γ and Γ̇ (5, 5) at state x (10,), and the\n"
+                  "    link sines and cosines sc (10,) = [S1..S5, C1..C5], in place.",
+                  rates + const_rows + STORE_TRIG, constraint_terms(), []),
+        _function("mass_and_bias", "x, sc, p, v, M, h, cv",
+                  "Fill M(q) (5, 5) kg m^2, h = C(q, q̇) q̇ + G (5,) N m and cv = C(q, q̇) v (5,) N m, in place;\n"
+                  "    sc: the link sines and cosines at x, as constraint_terms leaves them.",
+                  LOAD_TRIG + RATES + ["    v1, v2, v3, v4, v5 = v[0], v[1], v[2], v[3], v[4]"], mass_and_bias(),
+                  mirror),
         _function("com_acceleration", "x, ddq, p", "Whole-body centre-of-mass acceleration (m/s^2) for q̈ = ddq.",
                   rates + ["    ddq1, ddq2, ddq3, ddq4, ddq5 = ddq[0], ddq[1], ddq[2], ddq[3], ddq[4]"],
                   com_acceleration(), ["    return ax, ay"]),

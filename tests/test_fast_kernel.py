@@ -48,7 +48,10 @@ def test_generated_terms_match_model_and_dynamics(x):
     q, dq = x[:5], x[5:]
     ws = fk.workspace()
     e, gam, gamd, M, h, cv = ws[fk.WS_E], ws[fk.WS_GAM], ws[fk.WS_GAMD], ws[fk.WS_M], ws[fk.WS_H], ws[fk.WS_CS]
-    fk.constraint_terms(x, P, TARGETS.c1, TARGETS.c3, TARGETS.sigma, e, gam, gamd)
+    sc = ws[fk.WS_SC]
+    fk.constraint_terms(x, P, TARGETS.c1, TARGETS.c3, TARGETS.sigma, e, gam, gamd, sc)
+    theta = np.cumsum(q * [1, 1, 1, 1, -1])  # absolute link angles θ = B q
+    np.testing.assert_allclose(sc, np.concatenate([np.sin(theta), np.cos(theta)]), atol=1e-15)
     e_ref, gam_ref, gamd_ref = constraint_kinematics(q, dq, TARGETS, PARAMS)
     np.testing.assert_allclose(e[:5], e_ref, atol=1e-14)
     np.testing.assert_allclose(gam, gam_ref, atol=1e-14)
@@ -56,7 +59,7 @@ def test_generated_terms_match_model_and_dynamics(x):
     assert e[5] == pytest.approx(point_position(PARAMS.points["swing_tip"], q)[1], abs=1e-15)
     assert e[6] == pytest.approx(point_position(PARAMS.points["hip"], q)[1], abs=1e-15)
     v = RNG.normal(size=5)
-    fk.mass_and_bias(x, P, v, M, h, cv)
+    fk.mass_and_bias(x, sc, P, v, M, h, cv)
     np.testing.assert_allclose(M, dynamics.mass_matrix(q, PARAMS), atol=1e-12)
     np.testing.assert_allclose(h[:5], dynamics.bias_forces(q, dq, PARAMS), atol=1e-11)
     np.testing.assert_allclose(cv[:5], dynamics.coriolis_matrix(q, dq, PARAMS) @ v, atol=1e-12)
@@ -70,7 +73,7 @@ def test_generated_terms_match_model_and_dynamics(x):
 def test_gamma_solve_and_singular_bound(x):
     ws = fk.workspace()
     gam = ws[fk.WS_GAM]
-    fk.constraint_terms(x, P, TARGETS.c1, TARGETS.c3, TARGETS.sigma, ws[fk.WS_E], gam, ws[fk.WS_GAMD])
+    fk.constraint_terms(x, P, TARGETS.c1, TARGETS.c3, TARGETS.sigma, ws[fk.WS_E], gam, ws[fk.WS_GAMD], ws[fk.WS_SC])
     b, out = RNG.normal(size=5), np.empty(5)
     assert fk.gamma_solve(gam, b, out)
     np.testing.assert_allclose(out, np.linalg.solve(gam, b), rtol=1e-10, atol=1e-12)

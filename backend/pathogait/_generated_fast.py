@@ -8,8 +8,9 @@ arrays: pathogait.fast_kernel compiles it with numba.
 import math
 
 
-def constraint_terms(x, p, c1, c3, sigma, e, gam, gamd):
-    """Fill e (7,) = [φ − targets, x3, y_tip, y_hip], Γ and Γ̇ (5, 5) at state x (10,), in place."""
+def constraint_terms(x, p, c1, c3, sigma, e, gam, gamd, sc):
+    """Fill e (7,) = [φ − targets, x3, y_tip, y_hip], Γ and Γ̇ (5, 5) at state x (10,), and the
+    link sines and cosines sc (10,) = [S1..S5, C1..C5], in place."""
     q1, q2, q3, q4, q5, dq1, dq2, dq3, dq4, dq5 = x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9]
     m_s, l_s, J_s, d_s, m_t, l_t, J_t, d_t, m_b, J_b, d_b, g = p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9], p[10], p[11]
     th1 = q1
@@ -54,6 +55,7 @@ def constraint_terms(x, p, c1, c3, sigma, e, gam, gamd):
     gamd[2, 2] = 0.0
     gamd[2, 3] = 0.0
     gamd[2, 4] = 0.0
+    sc[0], sc[1], sc[2], sc[3], sc[4], sc[5], sc[6], sc[7], sc[8], sc[9] = S1, S2, S3, S4, S5, C1, C2, C3, C4, C5
     t0 = S4*l_t
     t1 = S5*l_s
     t2 = S1*l_s
@@ -138,25 +140,12 @@ def constraint_terms(x, p, c1, c3, sigma, e, gam, gamd):
     gamd[4, 4] = 0
 
 
-def mass_and_bias(x, p, v, M, h, cv):
-    """Fill M(q) (5, 5) kg m^2, h = C(q, q̇) q̇ + G (5,) N m and cv = C(q, q̇) v (5,) N m, in place."""
+def mass_and_bias(x, sc, p, v, M, h, cv):
+    """Fill M(q) (5, 5) kg m^2, h = C(q, q̇) q̇ + G (5,) N m and cv = C(q, q̇) v (5,) N m, in place;
+    sc: the link sines and cosines at x, as constraint_terms leaves them."""
     q1, q2, q3, q4, q5, dq1, dq2, dq3, dq4, dq5 = x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9]
     m_s, l_s, J_s, d_s, m_t, l_t, J_t, d_t, m_b, J_b, d_b, g = p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9], p[10], p[11]
-    th1 = q1
-    th2 = th1 + q2
-    th3 = th2 + q3
-    th4 = th3 + q4
-    th5 = th4 - q5
-    S1 = math.sin(th1)
-    S2 = math.sin(th2)
-    S3 = math.sin(th3)
-    S4 = math.sin(th4)
-    S5 = math.sin(th5)
-    C1 = math.cos(th1)
-    C2 = math.cos(th2)
-    C3 = math.cos(th3)
-    C4 = math.cos(th4)
-    C5 = math.cos(th5)
+    S1, S2, S3, S4, S5, C1, C2, C3, C4, C5 = sc[0], sc[1], sc[2], sc[3], sc[4], sc[5], sc[6], sc[7], sc[8], sc[9]
     W1 = dq1
     W2 = W1 + dq2
     W3 = W2 + dq3

@@ -36,9 +36,10 @@ W_SIZE = 27
 # ev: event thresholds (simulate.SimulationOptions)
 HIP_MIN, TORSO_LIMIT, SIGMA_MIN, MAX_RATE = 0, 1, 2, 3
 # workspace: e (7: errors, x3, swing-tip and hip heights), Γ, Γ̇, LDLᵀ factors of M, M, h = C q̇ + G,
-# C s, right-hand sides of q̇r and q̈r, q̇r, q̈r, a = q̈r − K sat(s/Φ), s, spare vector, spare matrix
+# C s, right-hand sides of q̇r and q̈r, q̇r, q̈r, a = q̈r − K sat(s/Φ), s, spare vector, spare matrix, and the
+# link sines and cosines (10) that constraint_terms leaves for mass_and_bias
 WS_E, WS_GAM, WS_GAMD, WS_LDL, WS_M, WS_H, WS_CS = 0, 1, 2, 3, 4, 5, 6
-WS_RB, WS_RC, WS_DQR, WS_DDQR, WS_ACC, WS_S, WS_VEC, WS_MAT = 7, 8, 9, 10, 11, 12, 13, 14
+WS_RB, WS_RC, WS_DQR, WS_DDQR, WS_ACC, WS_S, WS_VEC, WS_MAT, WS_SC = 7, 8, 9, 10, 11, 12, 13, 14, 15
 
 
 def jit(func):
@@ -63,7 +64,7 @@ def workspace():
     """Scratch arrays (indices WS_*)."""
     v = np.empty((10, 7))
     m = np.empty((5, 5, 5))
-    return (v[0], m[0], m[1], m[2], m[3], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], m[4])
+    return (v[0], m[0], m[1], m[2], m[3], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], m[4], np.empty(10))
 
 
 @jit
@@ -121,7 +122,7 @@ def gamma_solve(gam, b, out):
 def start_errors(x0, p, w, ws):
     """Store em, ėm and el = ẋ3 − Vp at the step start in w (control.StepReference.at_step_start)."""
     e, gam = ws[WS_E], ws[WS_GAM]
-    constraint_terms(x0, p, w[C1], w[C3], w[SIGMA], e, gam, ws[WS_GAMD])
+    constraint_terms(x0, p, w[C1], w[C3], w[SIGMA], e, gam, ws[WS_GAMD], ws[WS_SC])
     for i in range(5):
         rate = 0.0
         for j in range(5):
@@ -138,7 +139,7 @@ def reference_velocity(t, x, p, w, ws):
     """Fill e, Γ, Γ̇, q̇r and [γ̈m − Λ dẽm/dt ; γ̇l] (q̈r's right-hand side before − Γ̇ q̇r) in ws at time t
     (s) since the step start; False if Γ is singular."""
     e, gam, gamd, rb, rc, dqr = ws[WS_E], ws[WS_GAM], ws[WS_GAMD], ws[WS_RB], ws[WS_RC], ws[WS_DQR]
-    constraint_terms(x, p, w[C1], w[C3], w[SIGMA], e, gam, gamd)
+    constraint_terms(x, p, w[C1], w[C3], w[SIGMA], e, gam, gamd, ws[WS_SC])
     a_prev, decay = np.nan, 0.0
     for i in range(4):  # modified errors γm and their rates (control.error_trajectory)
         a, e0, de0, lam = w[ALPHA + i], w[E0 + i], w[DE0 + i], w[LAM + i]
@@ -200,7 +201,7 @@ def accelerations(t, x, p, w, lim, ws, cmd, app, out, at, with_torque):
             out[at + i] = acc[i]
         return True
     M, h, cs, ldl, b = ws[WS_M], ws[WS_H], ws[WS_CS], ws[WS_LDL], ws[WS_VEC]
-    mass_and_bias(x, p, s, M, h, cs)
+    mass_and_bias(x, ws[WS_SC], p, s, M, h, cs)  # the sines and cosines of control_law's constraint_terms
     for i in range(5):  # T = M a + C q̇ + G, less C s + kd diag(M) s for Slotine–Li (C q̇r = C q̇ − C s)
         total = h[i]
         for j in range(5):
@@ -301,8 +302,14 @@ def event_values(x, p, w, ev, ws, g):
     For the singular-value margin the cheaper lower bound stands in where it exceeds the threshold by 1 %
     (then σ_min does too: the sign, which is all that decides the event, is the same); near it,
     :func:`exact_singular_margin` must follow."""
+    constraint_terms(x, p, w[C1], w[C3], w[SIGMA], ws[WS_E], ws[WS_GAM], ws[WS_GAMD], ws[WS_SC])
+    events_of_terms(x, ev, ws, g)
+
+
+@jit
+def events_of_terms(x, ev, ws, g):
+    """event_values from the constraint terms (e, Γ) that ws holds for the configuration of x."""
     e, gam = ws[WS_E], ws[WS_GAM]
-    constraint_terms(x, p, w[C1], w[C3], w[SIGMA], e, gam, ws[WS_GAMD])
     g[0] = e[5]
     g[1] = e[6] - ev[HIP_MIN]
     g[2] = ev[TORSO_LIMIT] - abs(x[0] + x[1] + x[2])

@@ -20,8 +20,8 @@ import math
 import numpy as np
 
 from . import _generated_fast, fast_kernel
-from .fast_kernel import (accelerations, com_acceleration, event_values, exact_singular_margin, jit, jit_nrt,
-                          limit_margin, numba, rhs, start_errors, surface_state, torque_margin, workspace)
+from .fast_kernel import (accelerations, com_acceleration, event_values, events_of_terms, exact_singular_margin, jit,
+                          jit_nrt, limit_margin, numba, rhs, start_errors, surface_state, torque_margin, workspace)
 
 # Dormand & Prince (1980) RK5(4)7M tableau, error weights and Shampine's dense output (as scipy.integrate.RK45).
 RK_C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0])  # with the FSAL stage
@@ -101,10 +101,14 @@ def _dense(seg_t, seg_h, seg_y, seg_q, j, t, out):
 
 
 @jit
-def _events(t, x, p, w, lim, ev, ws, g, watch, scratch):
+def _events(t, x, p, w, lim, ev, ws, g, watch, scratch, terms_ready):
     """The event values g at the full state x: simulate's five, and the limit margin when watching the
-    sliding surface."""
-    event_values(x, p, w, ev, ws, g)
+    sliding surface. terms_ready: ws holds the constraint terms of x's configuration already (those of the
+    right-hand-side evaluation just made there)."""
+    if terms_ready:
+        events_of_terms(x, ev, ws, g)
+    else:
+        event_values(x, p, w, ev, ws, g)
     exact_singular_margin(ws, ev, g)
     if watch:
         g[LIMIT_BINDS] = limit_margin(t, x, p, w, lim, ws, scratch[0], scratch[1], scratch[2])
@@ -114,7 +118,7 @@ def _events(t, x, p, w, lim, ev, ws, g, watch, scratch):
 def _event_at(t, k, j, seg, p, w, lim, ev, ws, x, g, surface, watch, y, scratch):
     _dense(seg[0], seg[1], seg[2], seg[3], j, t, y)
     _state(surface, t, y, p, w, ws, x)
-    _events(t, x, p, w, lim, ev, ws, g, watch and surface, scratch)
+    _events(t, x, p, w, lim, ev, ws, g, watch and surface, scratch, False)
     return g[k]
 
 
@@ -238,7 +242,7 @@ def _start(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stat
     dim = 5 if surface else 10
     for i in range(10):
         y[i] = 0.0 if surface and i >= 5 else x0[i]
-    _events(t0, x0, p, w, lim, ev, ws, g, watch and surface, scratch)
+    _events(t0, x0, p, w, lim, ev, ws, g, watch and surface, scratch, False)
     state[0], state[2], state[3], state[4] = t0, 0, RUNNING, -1
     if watch and surface and g[LIMIT_BINDS] <= 0.0:
         state[3], state[4] = EVENT, LIMIT_BINDS
@@ -311,7 +315,8 @@ def _advance(t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws,
             break
         _store(seg, n, t, h, y, kst)
         n += 1
-        _event_at(t_new, 0, n - 1, seg, p, w, lim, ev, ws, x, g_new, surface, watch, y_end, scratch)  # at y_new
+        # the events at the new solution (as scipy), from the terms of its evaluation there (stage 6, FSAL)
+        _events(t_new, x if surface else y_new, p, w, lim, ev, ws, g_new, watch and surface, scratch, True)
         t_first, first = np.inf, -1
         for k in range(LIMIT_BINDS + 1 if watch and surface else LIMIT_BINDS):
             up = g[k] <= 0.0 and g_new[k] >= 0.0
