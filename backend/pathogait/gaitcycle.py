@@ -191,24 +191,32 @@ def effort(cycle: LegCycle, phases: dict[str, tuple[float, float]] | None = None
     phases = RANCHO_PHASES if phases is None else phases
     t = cycle.time_s
     pct = 100 * t / cycle.duration_s
+    windows = {"cycle": (0, len(t) - 1)}
+    for name, (a, b) in phases.items():
+        inside = np.flatnonzero((pct >= a) & (pct <= b))  # contiguous: t ascends
+        windows[name] = (inside[0], inside[-1]) if len(inside) else (0, 0)
+    half_dt = 0.5 * np.diff(t)
     out = {}
     for joint, tau in cycle.torque_nm.items():
         power = tau * cycle.rate_rad_s[joint]
-        windows = {"cycle": np.ones_like(t, bool)}
-        windows.update({name: (pct >= a) & (pct <= b) for name, (a, b) in phases.items()})
-        out[joint] = {name: _effort(t[m], tau[m], power[m]) for name, m in windows.items()}
+        integrands = np.stack([tau**2, np.abs(tau), np.maximum(power, 0), np.minimum(power, 0)])
+        # cumulative trapezoidal integrals: a window's integral is the difference at its ends
+        cumulative = np.zeros_like(integrands)
+        np.cumsum((integrands[:, 1:] + integrands[:, :-1]) * half_dt, axis=1, out=cumulative[:, 1:])
+        out[joint] = {name: _effort(t, cumulative, i, j) for name, (i, j) in windows.items()}
     return out
 
 
-def _effort(t, tau, power) -> dict[str, float]:
-    if len(t) < 2:
+def _effort(t, cumulative, i, j) -> dict[str, float]:
+    """The effort measures over samples i..j from the cumulative integrals of τ², |τ|, max(P, 0), min(P, 0)."""
+    if j <= i:
         return {"rms_nm": 0.0, "abs_impulse_nms": 0.0, "positive_work_j": 0.0, "negative_work_j": 0.0}
-    span = t[-1] - t[0]
+    squared, absolute, positive, negative = cumulative[:, j] - cumulative[:, i]
     return {
-        "rms_nm": float(np.sqrt(np.trapezoid(tau**2, t) / span)),
-        "abs_impulse_nms": float(np.trapezoid(np.abs(tau), t)),
-        "positive_work_j": float(np.trapezoid(np.maximum(power, 0), t)),
-        "negative_work_j": float(np.trapezoid(np.minimum(power, 0), t)),
+        "rms_nm": float(np.sqrt(squared / (t[j] - t[i]))),
+        "abs_impulse_nms": float(absolute),
+        "positive_work_j": float(positive),
+        "negative_work_j": float(negative),
     }
 
 
