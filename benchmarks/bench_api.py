@@ -1,6 +1,7 @@
 """Latency and throughput of POST /api/simulate: N concurrent clients for T seconds, uncached then cached.
 
     python benchmarks/bench_api.py [--clients 4] [--seconds 10] [--workers 2] [--max-steps 3] [--url URL]
+                                   [--preset myelodysplasia --severity 50]
 
 Starts `pathogait serve` on a free loopback port (or uses --url, which must be loopback), then runs two phases:
 *uncached* (every request a new gait speed, so every one simulates) and *cached* (one request repeated after a
@@ -85,6 +86,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="server's worker processes")
     parser.add_argument("--max-steps", type=int, default=3, help="steps per simulation")
     parser.add_argument("--url", help="a running server on loopback (default: start one)")
+    parser.add_argument("--preset", default="normal", help="pathology preset of every request")
+    parser.add_argument("--severity", type=float, default=100.0, help="its severity (%%)")
     args = parser.parse_args(argv)
     if not 1 <= args.clients <= 64 or not 0 < args.seconds <= 300:
         parser.error("--clients must be in 1..64 and --seconds in (0, 300]")
@@ -94,6 +97,8 @@ def main(argv: list[str] | None = None) -> int:
     process, url = (None, args.url.rstrip("/")) if args.url else start_server(args.workers)
     try:
         base = {"max_steps": args.max_steps}
+        if args.preset != "normal":
+            base["pathology"] = {"preset": args.preset, "severity": args.severity}
         uncached = asyncio.run(phase(url, args.clients, args.seconds,
                                      lambda i: {**base, "gait": {"speed": 1.3 + (i % 100_000) * 1e-6}}))
         httpx.post(url + "/api/simulate", json=base, timeout=600)  # warm the cache
@@ -102,7 +107,8 @@ def main(argv: list[str] | None = None) -> int:
         if process is not None:
             process.send_signal(signal.SIGINT)
             process.wait(timeout=30)
-    print(f"server {url}, {args.clients} clients, {args.seconds:g} s per phase, max_steps {args.max_steps}")
+    print(f"server {url}, {args.clients} clients, {args.seconds:g} s per phase, max_steps {args.max_steps}, "
+          f"preset {args.preset}" + ("" if args.preset == "normal" else f" at {args.severity:g} %"))
     print(f"{'phase':9s} {'requests':>8s} {'errors':>6s} {'req/s':>8s} {'p50 ms':>9s} {'p95 ms':>9s} {'p99 ms':>9s}")
     for name, r in (("uncached", uncached), ("cached", cached)):
         print(f"{name:9s} {r['requests']:8d} {r['errors']:6d} {r['throughput']:8.2f} {r['p50']:9.1f} "
