@@ -118,6 +118,9 @@ def sample(step: FastStep, ts: np.ndarray):
     ascending; the last sample is the step's end state."""
     _, sample_kernel = fast_ode.kernels()
     ts = np.ascontiguousarray(ts, dtype=float)
+    if len(step.phases) == 1:
+        phase = step.phases[0]
+        return sample_kernel(ts, step.x_end, True, phase.n, phase.segments, *step.arrays, phase.surface)
     starts = [phase.t0 for phase in step.phases[1:]]
     parts = np.split(ts, np.searchsorted(ts, starts, side="right"))
     outs = [sample_kernel(part, step.x_end, phase is step.phases[-1], phase.n, phase.segments, *step.arrays,

@@ -1,7 +1,8 @@
 """Plastic, no-slip impact of the swing tip and the relabelling of legs (DESIGN.md §1; Hurmuzlu 1993).
 
 Extended coordinates qe = (q, x0, y0) add the stance-foot position. With the extended inertia matrix
-``Me = [[M, A], [Aᵀ, m I]]``, ``A = Σ_k m_k J_kᵀ`` (J_k the Jacobian of link k's centre of mass) and the
+``Me = [[M, A], [Aᵀ, m I]]``, ``A = Σ_k m_k J_kᵀ = m J_Gᵀ`` (J_k the Jacobian of link k's centre of mass, J_G
+that of the whole body's: Jacobians are linear in the points' coefficient vectors) and the
 tip Jacobian ``E = [J_tip, I]``, the impact solves (Westervelt et al. 2007, §3.4)
 
     [Me  −Eᵀ] [q̇e⁺]   [Me q̇e⁻]
@@ -43,7 +44,7 @@ class ImpactResult(NamedTuple):
 
 def extended_mass_matrix(q: np.ndarray, params: BipedParameters) -> np.ndarray:
     """(7, 7) inertia matrix in (q, x0, y0)."""
-    a = sum(m * point_jacobian(c, q).T for m, c in zip(params.masses, params.com_points))
+    a = params.total_mass_kg * point_jacobian(params.com_total, q).T
     me = np.zeros((7, 7))
     me[:5, :5] = mass_matrix(q, params)
     me[:5, 5:] = a
