@@ -1,5 +1,7 @@
 """Whole walks: the fast engine agrees with the reference engine (steps, impacts, trajectories, failures)."""
 
+import functools
+
 import numpy as np
 import pytest
 
@@ -127,6 +129,23 @@ def test_limited_step_leaves_the_sliding_surface_only_while_a_limit_binds():
     # where it switches to the full state, the commanded torque has just reached a limit
     commanded = fast.sample(hybrid, np.array([binds, binds + 1e-3]))[1][0]
     assert fk.torque_margin(commanded, np.array(limits, dtype=float)) == pytest.approx(0.0, abs=1e-6)
+
+
+@needs_numba
+@pytest.mark.parametrize("preset, severity", [("poliomyelitis", 35.0), ("poliomyelitis", 70.0),
+                                              ("poliomyelitis_hyperextension", 10.0)])
+def test_watching_the_limits_on_the_surface_walks_as_the_full_state(preset, severity, monkeypatch):
+    # the default (surface while no limit binds) against the full state for every step: the same walk
+    modifier = build_pathology(preset, severity, knee_extension_peak=102.0)
+    hybrid = simulate(modifier=modifier)
+    full_state = functools.partial(fast.integrate_step, surface=False)
+    monkeypatch.setattr(fast, "integrate_step", full_state)
+    full = simulate(modifier=modifier)
+    assert (hybrid.status, len(hybrid.steps), hybrid.period) == (full.status, len(full.steps), full.period)
+    for a, b in zip(hybrid.steps, full.steps):
+        assert a.duration_s == pytest.approx(b.duration_s, abs=1e-7)
+    np.testing.assert_allclose(hybrid.trajectory.q, full.trajectory.q, atol=1e-6)
+    np.testing.assert_allclose(hybrid.trajectory.torque_applied, full.trajectory.torque_applied, atol=0.05)
 
 
 @needs_numba

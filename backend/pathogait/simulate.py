@@ -68,9 +68,13 @@ class SimulationOptions:
     without numba it falls back to "reference", saying so in the message) or "reference" (scipy ``solve_ivp``
     with ``method``, ``rtol``, ``atol``); fast_rtol/fast_atol: the fast engine's tolerances on the full state,
     surface_rtol/surface_atol: on q alone, integrated on the sliding surface until a muscle limit binds;
-    limit_watch_step_s: the fast engine's largest step (s) on the surface while a limit could start to bind
-    (a binding is found at the ends of steps: one shorter than this and in between would go unseen, but the
-    commanded torque, smooth on the surface, then exceeds the limit by at most h² |T̈| / 8 ≈ 1e-3 N m).
+    limit_watch_step_s: the fast engine's largest step (s) on the surface while a limit could start to bind.
+    A binding is found at the ends of steps, so an excursion beyond a limit that begins and ends within one
+    step goes unseen; the commanded torque then exceeds the limit by at most h² max|T̈| / 8: below 0.02 N m
+    over most of a step (|T̈| < 1e5 N m/s² on the normal gait), up to ~25 N m in the last 2 ms before
+    touchdown, where q̈r grows as the swing knee straightens. Checked against the full state throughout
+    (tests/test_fast_simulate.py; 40 poliomyelitis walks, 5–100 %: same statuses, steps and periods, periods
+    within 2e-9 s, applied torques within 1.2e-3 N m).
     """
 
     max_steps: int = 40
