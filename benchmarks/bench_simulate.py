@@ -8,7 +8,8 @@ Prints, for the normal gait on one thread: simulated steps per second and micros
 evaluation (integration time / evaluations, integrator included) of both engines side by side and their
 ratio; the fast engine's accuracy against a tight-tolerance reference run (step periods, gait-cycle angles);
 the cold start of a fresh process (import + first simulation, compiled kernels loaded from numba's cache);
-the 21-point severity sweep of each pathological preset over 2 processes; peak memory. Then the exact command that produced them.
+the 21-point severity sweep of each pathological preset over 2 processes; peak memory. Then the exact
+command that produced them.
 """
 
 from __future__ import annotations

@@ -6,8 +6,8 @@
 
 Everything is written in the sines S_i, cosines C_i and rates W_i = θ̇_i of the absolute link angles θ = B q
 (DESIGN.md §1): constraint_terms and com_acceleration call sin/cos ten times each, and constraint_terms stores
-them in ``sc`` for mass_and_bias at the same state (one right-hand-side evaluation needs both). A point P = Σ c_i u(θ_i) has
-∂/∂θ_i acting as ``D_i f = C_i ∂f/∂S_i − S_i ∂f/∂C_i`` and d/dt as ``Σ_i W_i D_i``. With
+them in ``sc`` for mass_and_bias at the same state (one right-hand-side evaluation needs both). A point
+P = Σ c_i u(θ_i) has ∂/∂θ_i acting as ``D_i f = C_i ∂f/∂S_i − S_i ∂f/∂C_i`` and d/dt as ``Σ_i W_i D_i``. With
 ``a_ij = Σ_k m_k c_ki c_kj`` the equations of motion in absolute angles are
 ``M_θ[i, j] = a_ij cos(θ_i − θ_j) + δ_ij J_i``, velocity terms ``Σ_j a_ij sin(θ_i − θ_j) W_j²`` and gravity
 ``−g Σ_k m_k c_ki S_i``; in q: ``M = Bᵀ M_θ B``, ``C q̇ + G = Bᵀ (h_θ + G_θ)``. The constraint Jacobians

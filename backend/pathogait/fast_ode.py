@@ -199,8 +199,8 @@ def _integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, 
     most h_max (s): the full state, or only q on the sliding surface (fast_kernel.surface_state; valid while no
     muscle limit binds). watch: on the surface, also stop when a limit starts to bind (event LIMIT_BINDS, at t0
     already if it binds there); in the full state, at the end of the first accepted step where no limit binds
-    and every |s_i| is within the tolerance atol + rtol |q̇_i| (event SURFACE_REGAINED). Fills w's step-start errors when t0 = 0, and stats (2,) with the number of
-    right-hand-side evaluations and of rejected steps.
+    and every |s_i| is within the tolerance atol + rtol |q̇_i| (event SURFACE_REGAINED). Fills w's step-start
+    errors when t0 = 0, and stats (2,) with the number of right-hand-side evaluations and of rejected steps.
 
     Returns (status, event index or −1, t_end, x_end (10,), number of segments, segments (t_old, h, y_old, Q)).
     This allocates; the steps are taken by the allocation-free _advance (reference counting the arrays of
@@ -389,8 +389,8 @@ def _sample_rows(ts, x_end, end_last, n, seg_t, seg_h, seg_y, seg_q, p, w, lim, 
     for i in range(len(ts)):
         while j < n - 1 and seg_t[j + 1] < ts[i]:
             j += 1
-        _sample_at(i, ts[i], j, end_last and i == len(ts) - 1, x_end, seg_t, seg_h, seg_y, seg_q, p, w, lim, surface, ws,
-                   scratch, xs, cmd, app, err, grf)
+        _sample_at(i, ts[i], j, end_last and i == len(ts) - 1, x_end, seg_t, seg_h, seg_y, seg_q, p, w, lim, surface,
+                   ws, scratch, xs, cmd, app, err, grf)
 
 
 @jit
