@@ -46,10 +46,9 @@ FUZZ = settings(max_examples=60, deadline=None, suppress_health_check=[HealthChe
 def stubbed(make_client):
     """An app whose pool answers without simulating, and without a cache (every request is validated)."""
     async def run(func, request, data_dir):
-        if func.__name__ == "evaluate_point":
-            return {"severity_pct": request.severity_pct, "status": "fell", "message": "", "walking": False,
-                    "sagittal_gps_deg": None, "effort_abs_impulse_nms": None, "step_time_s": None}
-        return json.dumps({"status": "fell", "input": request.canonical(), "cycle": None}).encode()
+        return json.dumps({"status": "fell", "message": "", "input": request.canonical(), "cycle": None,
+                           "severity_pct": request.severity_pct, "effort": None, "comparison": None,
+                           "spatiotemporal": None}).encode()
 
     with make_client(cache_size=0) as c:
         c.app.state.pool.run = run

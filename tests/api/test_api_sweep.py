@@ -5,6 +5,7 @@ from __future__ import annotations
 import time
 
 from pathogait import sweep
+from pathogait.api import jobs
 
 FAILS = {"clearance": 0.5}  # no severity walks; each stops at once
 
@@ -25,13 +26,28 @@ def test_a_real_sweep_of_a_gait_that_cannot_walk(client):
 
 
 def _stand_in(threshold):
+    """A pool call answering an analysis that walks below ``threshold`` % (the parts a sweep summarises)."""
     async def run(func, request, data_dir):
-        assert func is sweep.evaluate_point
+        assert func is jobs.simulate_json
         walking = request.severity_pct < threshold
-        return {"severity_pct": request.severity_pct, "status": "walking-converged" if walking else "fell",
-                "message": "", "walking": walking, "sagittal_gps_deg": None, "effort_abs_impulse_nms": None,
-                "step_time_s": None}
+        return jobs.encode({"input": request.canonical(), "severity_pct": request.severity_pct,
+                            "status": "walking-converged" if walking else "fell", "message": "",
+                            "effort": None, "comparison": None, "spatiotemporal": None})
     return run
+
+
+def test_sweep_points_share_the_simulate_cache(make_client):
+    with make_client(workers=2, cache_size=64) as c:
+        common = {"gait": FAILS, "max_steps": 2}
+        alone = c.post("/api/simulate", json={**common, "pathology": {"preset": "myelodysplasia", "severity": 50}})
+        assert alone.headers["x-pathogait-cache"] == "miss"
+        hits = c.app.state.cache.hits
+        out = c.post("/api/sweep", json={**common, "preset": "myelodysplasia", "severities": [50, 100]}).json()
+        assert c.app.state.cache.hits == hits + 1  # the 50 % point came from the cache
+        assert out["points"][0] == sweep.summarise(alone.json())
+        later = c.post("/api/simulate", json={**common, "pathology": {"preset": "myelodysplasia", "severity": 100}})
+        assert later.headers["x-pathogait-cache"] == "hit"
+        assert out["points"][1] == sweep.summarise(later.json())
 
 
 def test_the_threshold_is_bisected_through_the_pool(client, monkeypatch):

@@ -27,7 +27,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @asynccontextmanager
     async def lifespan(app: FastAPI):
         pool = WorkerPool(settings.worker_count, settings.queue_size, settings.sim_timeout_s,
-                          preload=("pathogait.analysis", "pathogait.sweep"))
+                          preload=("pathogait.api.jobs",))
         await pool.start()
         app.state.pool = pool
         try:

@@ -2,6 +2,7 @@
 
 Each runner first checks the reference (a cached result needs no check), then returns ``(body, cacheable)``:
 the encoded JSON body, and False when it reports a timeout (which depends on the load, not on the request).
+A sweep's points are analyses like those of POST /api/simulate and share its cache entries both ways.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from .. import sweep
 from ..analysis import AnalysisRequest
 from ..reference import load_reference
 from . import jobs
+from .cache import ResultCache
 from .jobs import encode
 from .pool import CallTimeout, WorkerPool
 from .schemas.responses import TIMEOUT
@@ -40,26 +42,31 @@ def timeout_result(request: AnalysisRequest, exc: CallTimeout) -> dict:
 async def analysis(pool: WorkerPool, request: AnalysisRequest, data_dir) -> tuple[bytes, bool]:
     await check_reference(request, data_dir)
     async with pool.admission():
-        try:
-            return await pool.run(jobs.simulate_json, request, data_dir), True
-        except CallTimeout as exc:
-            return encode(timeout_result(request, exc)), False
+        return await _analysis_body(pool, request, data_dir)
 
 
-async def _point(pool: WorkerPool, request: AnalysisRequest, data_dir) -> dict:
+async def _analysis_body(pool: WorkerPool, request: AnalysisRequest, data_dir) -> tuple[bytes, bool]:
     try:
-        return await pool.run(sweep.evaluate_point, request, data_dir)
+        return await pool.run(jobs.simulate_json, request, data_dir), True
     except CallTimeout as exc:
-        return sweep.summarise(timeout_result(request, exc))
+        return encode(timeout_result(request, exc)), False
 
 
-async def severity_sweep(pool: WorkerPool, base: AnalysisRequest, severities: list[float],
+async def _point(pool: WorkerPool, cache: ResultCache, request: AnalysisRequest, data_dir) -> dict:
+    """One sweep point: the summary of the request's analysis, from (and into) the /api/simulate cache."""
+    (body, _), _ = await cache.get_or_compute(cache_key("simulate", request.canonical()),
+                                              lambda: _analysis_body(pool, request, data_dir),
+                                              keep=lambda value: value[1])
+    return sweep.summarise(json.loads(body))
+
+
+async def severity_sweep(pool: WorkerPool, cache: ResultCache, base: AnalysisRequest, severities: list[float],
                          data_dir) -> tuple[bytes, bool]:
-    """The sweep's orchestration runs in a thread; each of its analyses is a pool call."""
+    """The sweep's orchestration runs in a thread; each of its analyses is a cached pool call."""
     loop = asyncio.get_running_loop()
 
     async def batch(requests: list[AnalysisRequest]) -> list[dict]:
-        return list(await asyncio.gather(*(_point(pool, r, data_dir) for r in requests)))
+        return list(await asyncio.gather(*(_point(pool, cache, r, data_dir) for r in requests)))
 
     def evaluate(requests: list[AnalysisRequest]) -> list[dict]:
         return asyncio.run_coroutine_threadsafe(batch(requests), loop).result()

@@ -19,5 +19,5 @@ async def severity_sweep(body: SweepIn, pool: PoolDep, cache: CacheDep, settings
     base = body.to_core()
     key = runs.cache_key("sweep", runs.sweep_input(base, body.severities))
     (content, _), hit = await cache.get_or_compute(
-        key, lambda: runs.severity_sweep(pool, base, body.severities, settings.data_dir), keep=lambda v: v[1])
+        key, lambda: runs.severity_sweep(pool, cache, base, body.severities, settings.data_dir), keep=lambda v: v[1])
     return Response(content, media_type="application/json", headers={CACHE_HEADER: "hit" if hit else "miss"})
