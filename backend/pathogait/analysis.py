@@ -99,6 +99,16 @@ def _effort_with_change(path: dict, normal: dict | None) -> dict:
     return out
 
 
+@lru_cache(maxsize=32)
+def _reference_block(ref_id: str, data_dir, hip: str, body_mass_kg: float) -> dict:
+    """A result's ``reference_curves``: the reference's description and curves as JSON-ready lists (None where
+    there is no data), moments scaled to ``body_mass_kg``. Cached and shared between results: do not mutate."""
+    reference = load_reference(ref_id, data_dir, hip=hip)
+    return {"id": reference.id, "title": reference.title, "group": reference.group,
+            "population": reference.population, "n": reference.n,
+            **_reference_curves(scale_moments(reference, body_mass_kg))}
+
+
 def _reference_curves(reference) -> dict:
     out = {}
     for (joint, quantity), curve in reference.curves.items():
@@ -127,9 +137,7 @@ def analyse(request: AnalysisRequest, data_dir=None, params: BipedParameters = B
         "normal": {"status": normal.status.value, "message": normal.message},
         "cycle": None, "cycle_note": None, "phases": None, "spatiotemporal": None, "effort": None,
         "comparison": None, "stick_figure": None,
-        "reference_curves": {"id": reference.id, "title": reference.title, "group": reference.group,
-                             "population": reference.population, "n": reference.n,
-                             **_reference_curves(scale_moments(reference, params.total_mass_kg))},
+        "reference_curves": _reference_block(request.reference, data_dir, request.hip, params.total_mass_kg),
     }
     try:
         legs = both_legs(result, ref_side)
