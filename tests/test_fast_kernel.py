@@ -135,3 +135,22 @@ def test_torque_margin_is_positive_exactly_where_the_limits_change_nothing(limit
     for cmd in RNG.normal(0.0, 40.0, size=(400, 5)):
         unchanged = np.array_equal(apply_limits(cmd, limits), cmd)
         assert (fk.torque_margin(cmd, lim) > 0.0) == unchanged
+
+
+def test_torque_margin_is_continuous_in_the_torques():
+    lim = np.array(LIMITED, dtype=float)
+    for cmd in RNG.normal(0.0, 40.0, size=(400, 5)):
+        nudge = RNG.normal(0.0, 1.0, size=5)
+        change = abs(fk.torque_margin(cmd + nudge, lim) - fk.torque_margin(cmd, lim))
+        assert change <= np.max(np.abs(nudge)) + 1e-12  # 1-Lipschitz in the largest torque change
+
+
+def test_watch_step_keeps_a_margin_from_dipping_below_zero_within_one_step():
+    curvature, times = 4000.0, np.array([0.0, 1e-3, 2e-3])
+    margins = 6.0 - 2.0 * times - 0.5 * curvature * times**2  # a margin closing on a limit, concave
+    state = np.full(9, np.nan)
+    assert fast_ode._watch_step(state, times[2], margins[2]) == np.inf  # history unknown
+    state[5:9] = times[0], margins[0], times[1], margins[1]
+    h = fast_ode._watch_step(state, times[2], margins[2])
+    assert h == pytest.approx(np.sqrt(2 * margins[2] / curvature), rel=1e-9)
+    assert curvature * h**2 / 8 <= 0.25 * margins[2]  # the largest dip within the step: a quarter of the margin

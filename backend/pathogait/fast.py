@@ -8,9 +8,10 @@ Dormand–Prince 5(4) method of :mod:`pathogait.fast_ode`, all compiled with num
 Every step starts on the sliding surface s = 0, and both laws keep it there while the applied torque is the
 commanded one: the motion is then q̇ = q̇r(q, t) (fast_kernel.surface_state), a non-stiff ODE in q alone.
 A step is therefore integrated on the surface until a muscle limit starts to bind (fast_kernel.limit_margin,
-watched at steps of at most ``SimulationOptions.limit_watch_step_s``), and in the full state (q, q̇) from
-there on — stiff (Slotine–Li damping, eigenvalues near −3000 1/s), so about twenty times the work per
-second. Without numba (``AVAILABLE`` false, ``UNAVAILABLE_REASON`` says why) simulate falls back to the
+watched at steps of at most ``SimulationOptions.limit_watch_step_s`` and short enough that the margin cannot
+cross zero and back unseen), and in the full state (q, q̇) from there on — stiff (Slotine–Li damping,
+eigenvalues near −3000 1/s), so several times the work per second — until no limit binds and s has decayed
+within the tolerances. Without numba (``AVAILABLE`` false, ``UNAVAILABLE_REASON`` says why) simulate falls back to the
 reference engine.
 """
 

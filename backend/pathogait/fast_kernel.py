@@ -232,17 +232,15 @@ def accelerations(t, x, p, w, lim, ws, cmd, app, out, at, with_torque):
 
 @jit
 def torque_margin(cmd, lim):
-    """How far (N m) the commanded torques cmd (5,) are from a muscle limit that would change them: per torque,
-    of its sign, the cap less its magnitude, or −|T| where less than full strength is kept (any torque of that
-    sign is then reduced); the smallest over the five, ≤ 0 once a limit binds."""
+    """How far (N m) the commanded torques cmd (5,) are from a muscle limit that would change them. A torque
+    passes unchanged inside (lo, hi): hi is 0 where less than full strength is kept for positive torques, else
+    their cap (∞ without one), lo likewise for negative torques. The margin is the smallest distance to those
+    bounds over the five torques: continuous in the torques, ≤ 0 once a limit binds."""
     margin = np.inf
     for i in range(5):
-        torque = cmd[i]
-        if torque >= 0.0:
-            m = -torque if lim[0, i] < 1.0 else lim[2, i] - torque
-        else:
-            m = torque if lim[1, i] < 1.0 else lim[3, i] + torque
-        margin = min(margin, m)
+        hi = 0.0 if lim[0, i] < 1.0 else lim[2, i]
+        lo = 0.0 if lim[1, i] < 1.0 else -lim[3, i]
+        margin = min(margin, hi - cmd[i], cmd[i] - lo)
     return margin
 
 

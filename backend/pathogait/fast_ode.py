@@ -211,7 +211,7 @@ def _integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, 
     y, y_new, x, y_end = vec[0], vec[1], vec[2], vec[3]
     g, g_new, g_try = vec[4], vec[5], vec[6]
     seg = (np.empty(256), np.empty(256), np.empty((256, 10)), np.empty((256, 10, 4)))
-    state = np.zeros(5)  # t, h_abs, number of segments, status, first event
+    state = np.full(9, np.nan)  # t, h_abs, number of segments, status, first event, then _watch_step's history
     _start(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws, cmd, app, kst, y, y_new, x,
            g, state, scratch)
     while state[3] == RUNNING:
@@ -276,7 +276,10 @@ def _advance(t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws,
     t, h_abs, n = state[0], state[1], int(state[2])
     while n < seg[0].size:
         min_step = 10 * (np.nextafter(t, np.inf) - t)
-        h_abs = max(min(h_abs, h_max), min_step)
+        h_abs = min(h_abs, h_max)
+        if watch and surface:
+            h_abs = min(h_abs, _watch_step(state, t, g[LIMIT_BINDS]))
+        h_abs = max(h_abs, min_step)
         rejected = False
         while True:  # attempts at one step
             if h_abs < min_step:
@@ -330,6 +333,8 @@ def _advance(t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws,
             t = t_first
             state[3], state[4] = EVENT, first
             break
+        if watch and surface:  # the margins seen, for _watch_step
+            state[5], state[6], state[7], state[8] = state[7], state[8], t, g[LIMIT_BINDS]
         t = t_new
         _copy(y_new, y, 10)
         if regained:
@@ -341,6 +346,18 @@ def _advance(t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws,
             state[3] = REACHED_END
             break
     state[0], state[1], state[2] = t, h_abs, n
+
+
+@jit
+def _watch_step(state, t, margin):
+    """Largest step (s) over which the limit margin (N m, at t) cannot dip below zero and recover unseen:
+    √(2 margin / K), a quarter of the parabola's bound √(8 margin / K), with K = |margin''| estimated from the
+    last three margins (the two before t in state[5:9]); unbounded until they are known or if K is 0."""
+    t_a, m_a, t_b, m_b = state[5], state[6], state[7], state[8]
+    curvature = abs(2.0 * ((margin - m_b) / (t - t_b) - (m_b - m_a) / (t_b - t_a)) / (t - t_a))
+    if not curvature > 0.0:  # NaN before three margins are known
+        return np.inf
+    return math.sqrt(2.0 * margin / curvature)
 
 
 @jit

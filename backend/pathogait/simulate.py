@@ -70,11 +70,12 @@ class SimulationOptions:
     surface_rtol/surface_atol: on q alone, integrated on the sliding surface until a muscle limit binds;
     limit_watch_step_s: the fast engine's largest step (s) on the surface while a limit could start to bind.
     A binding is found at the ends of steps, so an excursion beyond a limit that begins and ends within one
-    step goes unseen; the commanded torque then exceeds the limit by at most h² max|T̈| / 8: below 0.02 N m
-    over most of a step (|T̈| < 1e5 N m/s² on the normal gait), up to ~25 N m in the last 2 ms before
-    touchdown, where q̈r grows as the swing knee straightens. Checked against the full state throughout
-    (tests/test_fast_simulate.py; 40 poliomyelitis walks, 5–100 %: same statuses, steps and periods, periods
-    within 2e-9 s, applied torques within 1.2e-3 N m).
+    step would go unseen: the torques' margin from the limits, m (N m), can dip by at most h² |m̈| / 8 within
+    a step of h. So the steps are also kept below √(2 m / |m̈|) with |m̈| estimated from the last three margins
+    (fast_ode._watch_step), which matters in the last milliseconds before touchdown, where q̈r and with it
+    |T̈| grow to 2e8 N m/s² as the swing knee straightens (below 1e5 over most of a step). Checked against
+    the full state throughout (tests/test_fast_simulate.py; 40 poliomyelitis walks, 5–100 %: same statuses,
+    steps and periods, periods within 2e-9 s, applied torques within 1.2e-3 N m).
     """
 
     max_steps: int = 40
