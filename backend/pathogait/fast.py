@@ -11,8 +11,8 @@ A step is therefore integrated on the surface until a muscle limit starts to bin
 watched at steps of at most ``SimulationOptions.limit_watch_step_s`` and short enough that the margin cannot
 cross zero and back unseen), and in the full state (q, q̇) from there on — stiff (Slotine–Li damping,
 eigenvalues near −3000 1/s), so several times the work per second — until no limit binds and s has decayed
-within the tolerances. Without numba (``AVAILABLE`` false, ``UNAVAILABLE_REASON`` says why) simulate falls back to the
-reference engine.
+within the tolerances. Without numba (``AVAILABLE`` false, ``UNAVAILABLE_REASON`` says why) simulate falls
+back to the reference engine.
 """
 
 from __future__ import annotations
@@ -119,7 +119,7 @@ def sample(step: FastStep, ts: np.ndarray):
     ascending; the last sample is the step's end state."""
     _, sample_kernel = fast_ode.kernels()
     ts = np.ascontiguousarray(ts, dtype=float)
-    if len(step.phases) == 1:
+    if len(step.phases) == 1:  # most steps: no split and join (about 3 % of a normal step)
         phase = step.phases[0]
         return sample_kernel(ts, step.x_end, True, phase.n, phase.segments, *step.arrays, phase.surface)
     starts = [phase.t0 for phase in step.phases[1:]]
