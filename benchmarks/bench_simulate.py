@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""Simulator speed and accuracy: the fast engine beside the reference engine (issue 7).
+"""Simulator speed and accuracy: the compiled engine beside the scipy engine (issue 7).
 
     python benchmarks/bench_simulate.py                     # everything (about two minutes)
     python benchmarks/bench_simulate.py --accuracy-steps 0  # skip the slow tight-tolerance reference run
 
 Prints, for the normal gait on one thread: simulated steps per second and microseconds per right-hand-side
 evaluation (integration time / evaluations, integrator included) of both engines side by side and their
-ratio; the fast engine's accuracy against a tight-tolerance reference run (step periods, gait-cycle angles);
+ratio; the compiled engine's accuracy against a tight-tolerance reference run (step periods, gait-cycle angles);
 the cold start of a fresh process (import + first simulation, compiled kernels loaded from numba's cache);
 the 21-point severity sweep of each pathological preset over 2 processes; peak memory. Then the exact
 command that produced them.
@@ -25,17 +25,19 @@ import time
 
 import numpy as np
 
-from pathogait import fast, gaitcycle
-from pathogait import simulate as sim
-from pathogait.presets import PRESETS, build_pathology, knee_extension_peak_nm
-from pathogait.simulate import SimulationOptions, simulate
+from pathogait.engine.compiled import step as fast
+from pathogait.clinical import cycle as gaitcycle
+from pathogait.engine import walk as sim
+from pathogait.clinical.presets import PRESETS, build_pathology, knee_extension_peak_nm
+from pathogait.engine.options import SimulationOptions
+from pathogait.engine.walk import simulate
 
-COLD = ("import time, resource; t = time.perf_counter(); from pathogait.simulate import simulate; r = simulate(); "
+COLD = ("import time, resource; t = time.perf_counter(); from pathogait.engine.walk import simulate; r = simulate(); "
         "print(time.perf_counter() - t, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, r.status.value)")
 
 
 class _Counter:
-    """Counts the reference engine's right-hand-side evaluations and its integration time (s)."""
+    """Counts the scipy engine's right-hand-side evaluations and its integration time (s)."""
 
     def __init__(self):
         self.nfev, self.seconds, self._solve = 0, 0.0, sim.solve_ivp
@@ -49,8 +51,8 @@ class _Counter:
 
 
 def _fast_counts(steps: int):
-    """(steps/s, µs per RHS evaluation) of the fast engine over ``steps`` steps, best of 5 runs."""
-    options = SimulationOptions(engine="fast", max_steps=steps, stop_on_convergence=False)
+    """(steps/s, µs per RHS evaluation) of the compiled engine over ``steps`` steps, best of 5 runs."""
+    options = SimulationOptions(engine="compiled", max_steps=steps, stop_on_convergence=False)
     simulate(options=options)  # load the compiled kernels
     nfev, seconds, original = [0], [0.0], fast.integrate_step
 
@@ -81,7 +83,7 @@ def _reference_counts(steps: int):
     sim.solve_ivp = counter
     try:
         t = time.perf_counter()
-        simulate(options=SimulationOptions(engine="reference", max_steps=steps, stop_on_convergence=False))
+        simulate(options=SimulationOptions(engine="scipy", max_steps=steps, stop_on_convergence=False))
         wall = time.perf_counter() - t
     finally:
         sim.solve_ivp = counter._solve
@@ -89,10 +91,10 @@ def _reference_counts(steps: int):
 
 
 def _accuracy(steps: int):
-    """Largest step-period and gait-cycle-angle differences of the fast engine from a tight reference run."""
+    """Largest step-period and gait-cycle-angle differences of the compiled engine from a tight reference run."""
     opts = dict(max_steps=steps, stop_on_convergence=False)
-    tight = simulate(options=SimulationOptions(engine="reference", rtol=1e-11, atol=1e-12, **opts))
-    out = simulate(options=SimulationOptions(engine="fast", **opts))
+    tight = simulate(options=SimulationOptions(engine="scipy", rtol=1e-11, atol=1e-12, **opts))
+    out = simulate(options=SimulationOptions(engine="compiled", **opts))
     d_period = max(abs(a.duration_s - b.duration_s) for a, b in zip(tight.steps, out.steps))
     d_angle = 0.0
     for side in ("right", "left"):
@@ -138,7 +140,7 @@ def main() -> int:
     parser.add_argument("--processes", type=int, default=2, help="processes of the severity sweep")
     args = parser.parse_args()
     if not fast.AVAILABLE:
-        print(f"fast engine unavailable: {fast.UNAVAILABLE_REASON}")
+        print(f"compiled engine unavailable: {fast.UNAVAILABLE_REASON}")
         return 1
     cold_s, cold_rss, cold_status = _cold_start()
     fast_rate, fast_us = _fast_counts(args.steps)

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from pathogait.reference import SIDES, subject_curves
+from pathogait.clinical.norms import DATA_SIDE, subject_curves
 
 REPO = Path(__file__).resolve().parents[1]
 GRID_101 = np.arange(101)
@@ -110,7 +110,7 @@ def fukuchi_summary(subjects: pd.DataFrame) -> pd.DataFrame:
     """Between-subject mean, SD and n per sample for side R, L and both (sides averaged per subject)."""
     rows = []
     for column, (_src, joint, quantity, unit, convention) in FUKUCHI_CURVES.items():
-        for side in SIDES:
+        for side in DATA_SIDE.values():
             curves = subject_curves(subjects, column, side)
             rows.append(pd.DataFrame({
                 "dataset": FUKUCHI_ID, "population": FUKUCHI_POPULATION, "condition": "overground_comfortable",

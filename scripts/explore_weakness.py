@@ -12,9 +12,10 @@ from __future__ import annotations
 
 import argparse
 
-from pathogait.control import LAWS, ControllerGains
-from pathogait.pathology import SIDES, MuscleModifier, Pathology
-from pathogait.simulate import SimulationOptions, simulate
+from pathogait.control.sliding_mode import LAWS, ControllerGains
+from pathogait.clinical.pathology import SIDES, MuscleModifier, Pathology
+from pathogait.engine.options import SimulationOptions
+from pathogait.engine.walk import simulate
 
 CASES = {
     "kept (hip 0.75, ankle 0.10)": (0.75, 0.10),

@@ -4,11 +4,11 @@ import numpy as np
 import pytest
 from scipy.optimize import fsolve
 
-from pathogait import dynamics
-from pathogait.control import LAWS, ControllerGains, StepReference, control, error_trajectory
-from pathogait.gaits import (ConstraintTargets, GaitParameters, StepLengthReading, constrained_velocity,
-                             constraint_kinematics, initial_configuration)
-from pathogait.model import BipedParameters
+from pathogait.physics import dynamics
+from pathogait.control.sliding_mode import LAWS, ControllerGains, StepStart, commanded_torque, error_trajectory
+from pathogait.control.constraints import (ConstraintTargets, GaitParameters, StepLengthReading,
+                                           constrained_velocity, constraint_kinematics, initial_configuration)
+from pathogait.physics.model import BipedParameters
 
 PARAMS = BipedParameters()
 GAINS = ControllerGains()
@@ -35,10 +35,10 @@ def test_commanded_torque_equals_inverse_dynamics_on_nominal_motion(reading, fra
     gait = GaitParameters(step_length_reading=reading)
     t = fraction * gait.nominal_step_time_s
     q0, q, dq, ddq, targets = _nominal_motion(gait, t)
-    ref = StepReference.at_step_start(q0, constrained_velocity(q0, gait, gait.knee_bias_rad, PARAMS), targets, PARAMS)
+    ref = StepStart.of(q0, constrained_velocity(q0, gait, gait.knee_bias_rad, PARAMS), targets, PARAMS)
     np.testing.assert_allclose(ref.e0, 0, atol=1e-9)
     np.testing.assert_allclose(ref.de0, 0, atol=1e-9)
-    out = control(t, q, dq, ref, ControllerGains(law=law), PARAMS)
+    out = commanded_torque(t, q, dq, ref, ControllerGains(law=law), PARAMS)
     np.testing.assert_allclose(out.error, 0, atol=1e-9)
     np.testing.assert_allclose(out.sliding, 0, atol=1e-8)
     inverse = dynamics.mass_matrix(q, PARAMS) @ ddq + dynamics.bias_forces(q, dq, PARAMS)
@@ -47,7 +47,7 @@ def test_commanded_torque_equals_inverse_dynamics_on_nominal_motion(reading, fra
 
 def test_error_trajectory_starts_at_initial_errors_and_decays():
     targets = ConstraintTargets(-0.078, 0.05, 0.2, 1.4)
-    ref = StepReference(targets, np.array([0.1, -0.02, 0.05, 0.01]), np.array([1.0, 0.3, -2.0, 0.5]), 0.2)
+    ref = StepStart(targets, np.array([0.1, -0.02, 0.05, 0.01]), np.array([1.0, 0.3, -2.0, 0.5]), 0.2)
     alpha = np.array(GAINS.alpha)
     g, dg, ddg, gl, dgl = error_trajectory(0.0, ref, alpha)
     np.testing.assert_allclose(g, ref.e0)
@@ -89,10 +89,10 @@ def test_gains_are_validated_by_name():
 def test_slotine_li_adds_inertia_scaled_damping_off_the_surface():
     gait = GaitParameters()
     q0, q, dq, _, targets = _nominal_motion(gait, 0.2)
-    ref = StepReference.at_step_start(q0, constrained_velocity(q0, gait, gait.knee_bias_rad, PARAMS), targets, PARAMS)
+    ref = StepStart.of(q0, constrained_velocity(q0, gait, gait.knee_bias_rad, PARAMS), targets, PARAMS)
     kick = np.array([0.0, 0.0, 0.0, 0.05, 0.0])  # s = kick, inside the boundary layer
-    ct = control(0.2, q, dq + kick, ref, ControllerGains(law="computed_torque"), PARAMS)
-    sl = control(0.2, q, dq + kick, ref, ControllerGains(law="slotine_li", kd=20.0), PARAMS)
+    ct = commanded_torque(0.2, q, dq + kick, ref, ControllerGains(law="computed_torque"), PARAMS)
+    sl = commanded_torque(0.2, q, dq + kick, ref, ControllerGains(law="slotine_li", kd=20.0), PARAMS)
     np.testing.assert_allclose(ct.sliding, kick, atol=1e-8)
     M = dynamics.mass_matrix(q, PARAMS)
     C = dynamics.coriolis_matrix(q, dq + kick, PARAMS)

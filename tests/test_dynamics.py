@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from pathogait import dynamics
-from pathogait.model import BipedParameters, Link, kinetic_energy_from_links, potential_energy
+from pathogait.physics import dynamics
+from pathogait.physics.model import BipedParameters, Link, kinetic_energy_from_links, potential_energy
 
 PARAMS = BipedParameters()
 RNG = np.random.default_rng(20010212)

@@ -3,9 +3,10 @@
 import numpy as np
 import pytest
 
-from pathogait.gaits import GaitParameters, constrained_velocity, initial_configuration
-from pathogait.impact import R, extended_mass_matrix, impact
-from pathogait.model import B, BipedParameters, kinetic_energy_from_links, point_jacobian, point_position, positions
+from pathogait.control.constraints import GaitParameters, constrained_velocity, initial_configuration
+from pathogait.physics.impact import R, extended_mass_matrix, impact
+from pathogait.physics.model import (B, BipedParameters, kinetic_energy_from_links, point_jacobian, point_position,
+                                     positions)
 
 PARAMS = BipedParameters()
 

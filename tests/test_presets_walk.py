@@ -3,11 +3,14 @@
 import numpy as np
 import pytest
 
-from pathogait.analysis import AnalysisRequest, analyse, normal_walk, pathology_for
-from pathogait.claims import REPRODUCED, evaluate
-from pathogait.pathology import classify
-from pathogait.simulate import SimulationOptions, simulate
-from pathogait.sweep import sweep
+from pathogait.analysis.request import AnalysisRequest
+from pathogait.analysis.analyse import analyse, pathology_for
+from pathogait.analysis.normal import normal_walk
+from pathogait.paper.claims import REPRODUCED, evaluate
+from pathogait.clinical.pathology import classify
+from pathogait.engine.options import SimulationOptions
+from pathogait.engine.walk import simulate
+from pathogait.analysis.sweep import sweep
 
 STEPS = 20
 

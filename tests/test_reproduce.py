@@ -3,8 +3,8 @@
 import pandas as pd
 import pytest
 
-from pathogait.claims import CLAIMS, NOT_ASSESSABLE, REPRODUCED, evaluate
-from pathogait.reproduce import run_cases, write_outputs
+from pathogait.paper.claims import CLAIMS, NOT_ASSESSABLE, REPRODUCED, evaluate
+from pathogait.paper.reproduce import run_cases, write_outputs
 
 
 @pytest.fixture(scope="module")

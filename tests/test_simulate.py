@@ -7,9 +7,11 @@ import sys
 import numpy as np
 import pytest
 
-from pathogait.gaits import GaitParameters
-from pathogait.model import BipedParameters, point_position
-from pathogait.simulate import SimulationOptions, Status, simulate
+from pathogait.control.constraints import GaitParameters
+from pathogait.physics.model import BipedParameters, point_position
+from pathogait.engine.options import SimulationOptions
+from pathogait.engine.results import Status
+from pathogait.engine.walk import simulate
 
 
 @pytest.fixture(scope="module")

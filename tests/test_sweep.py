@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import pytest
 
-from pathogait.analysis import AnalysisRequest, analyse
+from pathogait.analysis.request import AnalysisRequest
+from pathogait.analysis.analyse import analyse
 from pathogait.errors import PathogaitError
-from pathogait.gaits import GaitParameters
-from pathogait.presets import PRESETS
-from pathogait.sweep import evaluate_point, summarise, sweep
+from pathogait.control.constraints import GaitParameters
+from pathogait.clinical.presets import PRESETS
+from pathogait.analysis.sweep import evaluate_point, summarise, sweep
 
 POLIO = AnalysisRequest(preset="poliomyelitis", max_steps=3)
 LIMIT = PRESETS["poliomyelitis"].max_severity_pct

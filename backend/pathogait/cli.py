@@ -6,9 +6,9 @@ import argparse
 import json
 import sys
 
-from .errors import PathogaitError
-from .gaits import GaitParameters, StepLengthReading
-from .presets import PRESETS
+from pathogait.errors import PathogaitError
+from pathogait.control.constraints import GaitParameters, StepLengthReading
+from pathogait.clinical.presets import PRESETS
 
 
 def _add_gait_options(parser: argparse.ArgumentParser) -> None:
@@ -29,7 +29,7 @@ def _add_gait_options(parser: argparse.ArgumentParser) -> None:
 
 
 def _request(args: argparse.Namespace, **extra):
-    from .analysis import AnalysisRequest
+    from pathogait.analysis.request import AnalysisRequest
 
     gait = GaitParameters(args.step_length, args.speed, args.clearance, args.knee_bias, args.step_length_reading)
     return AnalysisRequest(gait=gait, preset=args.preset, severity_pct=args.severity, side=args.side,
@@ -42,7 +42,7 @@ def _print_json(data) -> None:
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
-    from .analysis import analyse
+    from pathogait.analysis.analyse import analyse
 
     out = analyse(_request(args))
     if args.json:
@@ -64,7 +64,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
-    from .analysis import analyse
+    from pathogait.analysis.analyse import analyse
 
     out = analyse(_request(args, reference=args.reference, hip=args.hip))
     data = {"status": out["status"], "message": out["message"], "input": out["input"],
@@ -84,9 +84,9 @@ def cmd_compare(args: argparse.Namespace) -> int:
 
 
 def cmd_references(args: argparse.Namespace) -> int:
-    from .reference import list_references
+    from pathogait.clinical.norms import list_norms
 
-    refs = list_references()
+    refs = list_norms()
     if args.json:
         _print_json(refs)
     else:
@@ -98,7 +98,7 @@ def cmd_references(args: argparse.Namespace) -> int:
 def cmd_reproduce(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    from .reproduce import run_cases, write_outputs
+    from pathogait.paper.reproduce import run_cases, write_outputs
 
     verdicts = write_outputs(run_cases(side=args.side, max_steps=args.steps), Path(args.out))
     for v in verdicts:
@@ -108,7 +108,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
 
 
 def cmd_serve(args: argparse.Namespace) -> int:
-    from .api.server import run
+    from pathogait.api.server import run
 
     return run(host=args.host, port=args.port, workers=args.workers)
 

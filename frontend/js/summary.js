@@ -45,8 +45,8 @@ function gpsBlock(comparison) {
   return el("div", {}, items);
 }
 
-function effortTable(effort, referenceSide) {
-  const sides = [referenceSide, referenceSide === "right" ? "left" : "right"];
+function effortTable(effort, cycleSide) {
+  const sides = [cycleSide, cycleSide === "right" ? "left" : "right"];
   const rows = [];
   for (const side of sides) {
     for (const [joint, windows] of Object.entries(effort[side] || {})) {
@@ -66,7 +66,7 @@ export function renderSummary(result) {
     : none("spatiotemporal parameters"));
   fill($("summary-scores"), result.comparison ? [gpsBlock(result.comparison), scoresTable(result.comparison)]
     : none("scores"));
-  fill($("summary-effort"), result.effort ? effortTable(result.effort, result.cycle?.reference_side || "right")
+  fill($("summary-effort"), result.effort ? effortTable(result.effort, result.cycle?.side || "right")
     : none("effort"));
 }
 

@@ -6,8 +6,8 @@ import pytest
 
 from pathogait.api.schemas.requests import MAX_CUSTOM, MAX_SEVERITIES, MAX_SEVERITY_PCT, MAX_STEPS
 from pathogait.errors import PathogaitError
-from pathogait.presets import PRESETS
-from pathogait.simulate import SimulationOptions
+from pathogait.clinical.presets import PRESETS
+from pathogait.engine.options import SimulationOptions
 
 POLIO_MAX = PRESETS["poliomyelitis"].max_severity_pct
 ERROR_KEYS = {"ok", "status", "error", "message", "errors"}

@@ -9,8 +9,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from pathogait.api.schemas.requests import SimulateIn, SweepIn
-from pathogait.pathology import ACTIONS, JOINTS, SIDES
-from pathogait.presets import PRESETS
+from pathogait.clinical.pathology import ACTIONS, JOINTS, SIDES
+from pathogait.clinical.presets import PRESETS
 
 scalars = st.one_of(st.none(), st.booleans(), st.integers(-10**6, 10**6), st.text(max_size=12),
                     st.floats(allow_nan=True, allow_infinity=True), st.sampled_from(["normal", "left", "knee", "0.8"]))

@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 import time
 
-from pathogait.api.pool import WorkerPool
+from pathogait.api.services.pool import WorkerPool
 
 FAILS = {"gait": {"clearance": 0.5}}  # stops at once: a simulation that costs nothing
 STOPPED = ("fell", "failed")

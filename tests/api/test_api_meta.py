@@ -5,8 +5,8 @@ from __future__ import annotations
 import math
 
 from pathogait import __version__
-from pathogait.presets import PRESETS
-from pathogait.reference import list_references
+from pathogait.clinical.presets import PRESETS
+from pathogait.clinical.norms import list_norms
 
 
 def test_health_reports_version_and_pool(client):
@@ -27,7 +27,7 @@ def test_presets(client):
 
 
 def test_references_list_matches_the_catalogue(client):
-    assert client.get("/api/references").json() == list_references()
+    assert client.get("/api/references").json() == list_norms()
 
 
 def test_reference_curves_have_101_samples_with_units_and_provenance(client):
@@ -39,12 +39,12 @@ def test_reference_curves_have_101_samples_with_units_and_provenance(client):
 
 
 def test_reference_options_and_unknown_ids(client):
-    thigh = client.get("/api/references/fukuchi2018-adults", params={"hip": "thigh_inclination", "side": "R"})
-    assert thigh.status_code == 200 and thigh.json()["hip"] == "thigh_inclination" and thigh.json()["side"] == "R"
+    thigh = client.get("/api/references/fukuchi2018-adults", params={"hip": "thigh_inclination", "side": "right"})
+    assert thigh.status_code == 200 and thigh.json()["hip"] == "thigh_inclination" and thigh.json()["side"] == "right"
     missing = client.get("/api/references/nope")
     assert missing.status_code == 404 and missing.json()["errors"][0]["field"] == "ref_id"
-    child = next(r["id"] for r in list_references() if r["group"] == "children")
-    lacking = client.get(f"/api/references/{child}", params={"side": "R"})
+    child = next(r["id"] for r in list_norms() if r["group"] == "children")
+    lacking = client.get(f"/api/references/{child}", params={"side": "right"})
     assert lacking.status_code == 422 and lacking.json()["errors"][0]["field"] == "side"
     assert client.get("/api/references/fukuchi2018-adults", params={"hip": "pelvis"}).status_code == 422
 

@@ -9,9 +9,9 @@ import time
 
 import pytest
 
-from pathogait.api.pool import CallTimeout, PoolFull, WorkerDied, WorkerError, WorkerPool
+from pathogait.api.services.pool import CallTimeout, PoolFull, WorkerDied, WorkerError, WorkerPool
 from pathogait.errors import PathogaitError
-from pathogait.gaits import GaitParameters
+from pathogait.control.constraints import GaitParameters
 
 
 async def _with_pool(body, size=1, queue_size=0, timeout_s=30.0):

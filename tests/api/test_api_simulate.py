@@ -7,8 +7,8 @@ import io
 
 import pytest
 
-from pathogait.analysis import AnalysisRequest
-from pathogait.gaitcycle import ANGLES, MOMENTS
+from pathogait.analysis.request import AnalysisRequest
+from pathogait.clinical.cycle import ANGLES, MOMENTS
 
 #: Cannot walk (a 0.5 m swing-tip parabola): it stops at the first step within milliseconds, a real simulation
 #: that costs almost nothing.

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import time
 
-from pathogait import sweep
-from pathogait.api import jobs
+from pathogait.analysis import sweep
+from pathogait.api.services import worker as jobs
 
 FAILS = {"clearance": 0.5}  # no severity walks; each stops at once
 

@@ -7,14 +7,14 @@ from contextlib import asynccontextmanager
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 
-from .. import __version__
-from . import errors
-from .cache import ResultCache
-from .frontend import mount_frontend
-from .limits import BodyLimit
-from .pool import WorkerPool
-from .routes import api_router
-from .settings import Settings
+from pathogait import __version__
+from pathogait.api import errors
+from pathogait.api.services.cache import ResultCache
+from pathogait.api.frontend import mount_frontend
+from pathogait.api.body_limit import BodyLimit
+from pathogait.api.services.pool import WorkerPool
+from pathogait.api.routes import api_router
+from pathogait.api.settings import Settings
 
 DESCRIPTION = ("Pathological gait from a five-link biped walking simulator (Ephanov & Hurmuzlu 2001): simulate a "
                "gait with muscle weakness, normalise it to the gait cycle, compare it with human reference data.")
@@ -27,7 +27,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @asynccontextmanager
     async def lifespan(app: FastAPI):
         pool = WorkerPool(settings.worker_count, settings.queue_size, settings.sim_timeout_s,
-                          preload=("pathogait.api.jobs",))
+                          preload=("pathogait.api.services.worker",))
         await pool.start()
         app.state.pool = pool
         try:

@@ -6,9 +6,9 @@ from typing import Annotated
 
 from fastapi import Depends, Request
 
-from .cache import ResultCache
-from .pool import WorkerPool
-from .settings import Settings
+from pathogait.api.services.cache import ResultCache
+from pathogait.api.services.pool import WorkerPool
+from pathogait.api.settings import Settings
 
 
 def get_settings(request: Request) -> Settings:

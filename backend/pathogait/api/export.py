@@ -5,7 +5,7 @@ from __future__ import annotations
 import csv
 import io
 
-from ..gaitcycle import ANGLES, MOMENTS
+from pathogait.clinical.cycle import ANGLES, MOMENTS
 
 
 def cycle_columns(out: dict) -> dict[str, list]:

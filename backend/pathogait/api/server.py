@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import uvicorn
 
-from .. import __version__
-from .app import create_app
-from .settings import Settings
+from pathogait import __version__
+from pathogait.api.app import create_app
+from pathogait.api.settings import Settings
 
 
 def run(host: str | None = None, port: int | None = None, workers: int | None = None) -> int:

@@ -1,7 +1,7 @@
 """Server settings: one pydantic-settings object read from ``PATHOGAIT_*`` environment variables.
 
 Every field is documented in README, "REST API" (a test checks it). ``None`` means "derived": workers =
-the machine's cores, data and frontend folders resolved like :func:`pathogait.reference.resolve_data_dir`.
+the machine's cores, data and frontend folders resolved like :func:`pathogait.clinical.norms.resolve_data_dir`.
 """
 
 from __future__ import annotations

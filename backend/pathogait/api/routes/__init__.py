@@ -2,7 +2,7 @@
 
 from fastapi import APIRouter
 
-from . import meta, simulate, sweep
+from pathogait.api.routes import meta, simulate, sweep
 
 api_router = APIRouter(prefix="/api")
 for module in (meta, simulate, sweep):

@@ -8,13 +8,13 @@ import numpy as np
 from fastapi import APIRouter, Query
 from starlette.concurrency import run_in_threadpool
 
-from ... import __version__
-from ...analysis import AnalysisRequest
-from ...presets import PRESETS
-from ...reference import HIP_OPTIONS, SIDES, list_references, load_reference
-from ..deps import CacheDep, PoolDep, SettingsDep
-from ..errors import FieldHTTPException
-from ..schemas.responses import ErrorOut, HealthOut, PresetOut, ReferenceOut, ReferenceSummaryOut
+from pathogait import __version__
+from pathogait.analysis.request import AnalysisRequest
+from pathogait.clinical.presets import PRESETS
+from pathogait.clinical.norms import HIP_OPTIONS, NORM_SIDES, list_norms, load_norms
+from pathogait.api.deps import CacheDep, PoolDep, SettingsDep
+from pathogait.api.errors import FieldHTTPException
+from pathogait.api.schemas.responses import ErrorOut, HealthOut, PresetOut, ReferenceOut, ReferenceSummaryOut
 
 router = APIRouter(tags=["meta"])
 _DEFAULT = AnalysisRequest()
@@ -39,7 +39,7 @@ def presets() -> list[dict]:
 @router.get("/references", response_model=list[ReferenceSummaryOut])
 async def references(settings: SettingsDep) -> list[dict]:
     """Human reference datasets (ids for POST /api/simulate's reference)."""
-    return await run_in_threadpool(list_references, settings.data_dir)
+    return await run_in_threadpool(list_norms, settings.data_dir)
 
 
 def _values(array: np.ndarray) -> list:
@@ -49,12 +49,12 @@ def _values(array: np.ndarray) -> list:
 @router.get("/references/{ref_id}", response_model=ReferenceOut, responses={404: {"model": ErrorOut}})
 async def reference(ref_id: str, settings: SettingsDep,
                     hip: Literal[HIP_OPTIONS] = Query("flexion", description="hip as flexion or thigh inclination"),
-                    side: Literal[SIDES] = Query("both", description="both sides averaged, or R / L")) -> dict:
+                    side: Literal[NORM_SIDES] = Query("both", description="both sides averaged per subject, or one leg")) -> dict:
     """One reference dataset's curves: mean, SD and n per sample, units, conventions, provenance."""
-    known = [r["id"] for r in await run_in_threadpool(list_references, settings.data_dir)]
+    known = [r["id"] for r in await run_in_threadpool(list_norms, settings.data_dir)]
     if ref_id not in known:
         raise FieldHTTPException(404, "ref_id", f"unknown reference {ref_id!r}; available: {', '.join(known)}")
-    ref = await run_in_threadpool(load_reference, ref_id, settings.data_dir, hip, side)
+    ref = await run_in_threadpool(load_norms, ref_id, settings.data_dir, hip, side)
     curves: dict[str, dict] = {}
     for (joint, quantity), c in ref.curves.items():
         curves.setdefault(quantity, {})[joint] = {"unit": c.unit, "convention": c.convention, "mean": _values(c.mean),

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 from fastapi import APIRouter, Response
 
-from .. import runs
-from ..deps import CacheDep, PoolDep, SettingsDep
-from ..schemas.requests import SweepIn
-from ..schemas.responses import SweepOut
-from .simulate import CACHE_HEADER, ERRORS
+from pathogait.api.services import dispatch as runs
+from pathogait.api.deps import CacheDep, PoolDep, SettingsDep
+from pathogait.api.schemas.requests import SweepIn
+from pathogait.api.schemas.responses import SweepOut
+from pathogait.api.routes.simulate import CACHE_HEADER, ERRORS
 
 router = APIRouter(tags=["simulation"])
 

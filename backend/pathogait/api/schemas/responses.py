@@ -6,7 +6,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from ...simulate import Status
+from pathogait.engine.results import Status
 
 #: Statuses of a simulation: the simulator's, and the server's wall-clock limit.
 TIMEOUT = "timeout"

@@ -1,0 +1,121 @@
+"""One full analysis: simulate a preset, extract gait cycles, compare with humans and the model's normal gait.
+
+This is what the CLI's ``--json`` and the REST API return; everything is JSON-ready (no NaN).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from pathogait.analysis.normal import normal_cycles, normal_walk
+from pathogait.analysis.request import AnalysisRequest
+from pathogait.analysis.serialise import cycle_curves, norms_block, phase_list, simulation_summary
+from pathogait.clinical.cycle import ANGLES, MOMENTS, PERCENT, LegCycle, both_legs
+from pathogait.clinical.effort import effort
+from pathogait.clinical.norms import load_norms
+from pathogait.clinical.pathology import Pathology
+from pathogait.clinical.phases import RANCHO_PHASES, model_phases
+from pathogait.clinical.presets import build_pathology, knee_extension_peak_nm
+from pathogait.clinical.scores import compare_curves, compare_cycle, gps_percentile, scale_moments
+from pathogait.clinical.spatiotemporal import spatiotemporal
+from pathogait.clinical.stick_figure import stick_figure
+from pathogait.engine.options import SimulationOptions
+from pathogait.engine.results import SimulationResult
+from pathogait.engine.walk import simulate
+from pathogait.errors import PathogaitError
+from pathogait.physics.model import BipedParameters
+
+JOINT_OF = {"hip_flexion_deg": "hip", "knee_flexion_deg": "knee", "ankle_dorsiflexion_deg": "ankle",
+            "hip_moment_nm": "hip", "knee_moment_nm": "knee", "ankle_moment_nm": "ankle"}
+
+
+def pathology_for(request: AnalysisRequest, normal: SimulationResult) -> Pathology:
+    """The request's preset at its severity plus the custom modifiers."""
+    peak = knee_extension_peak_nm(normal) if normal.steps else None
+    base = build_pathology(request.preset, request.severity_pct, request.side,
+                           knee_bias_rad=request.gait.knee_bias_rad, knee_extension_peak=peak)
+    return replace(base, modifiers=base.modifiers + tuple(request.custom))
+
+
+def _by_joint(cycle: LegCycle, keys) -> dict[str, np.ndarray]:
+    return {JOINT_OF[k]: cycle.curves[k] for k in keys}
+
+
+def _effort_with_change(path: dict, normal: dict | None) -> dict:
+    out = {}
+    for joint, windows in path.items():
+        cyc = windows["cycle"]
+        ref = None if normal is None else normal[joint]["cycle"]
+        change = None if not ref or ref["abs_impulse_nms"] == 0 else \
+            100.0 * (cyc["abs_impulse_nms"] / ref["abs_impulse_nms"] - 1)
+        out[joint] = {**windows, "change_from_normal_pct": change}
+    return out
+
+
+
+def analyse(request: AnalysisRequest, data_dir=None, params: BipedParameters = BipedParameters()) -> dict:
+    """Simulate, normalise, compare; a walk that falls is reported with what was simulated."""
+    reference = load_norms(request.reference, data_dir, hip=request.hip)
+    normal = normal_walk(request.gait, request.gains, request.max_steps)
+    pathology = pathology_for(request, normal)
+    result = normal if pathology.is_normal else simulate(
+        request.gait, modifier=pathology, gains=request.gains, options=SimulationOptions(max_steps=request.max_steps))
+    side = request.side
+    out = {
+        "input": request.canonical(),
+        "preset": request.preset,
+        "severity_pct": request.severity_pct,
+        "pathology": {"modifiers": [vars(m) for m in pathology.modifiers],
+                      "knee_bias_rad": dict(pathology.knee_bias_rad)},
+        **simulation_summary(result),
+        "normal": {"status": normal.status.value, "message": normal.message},
+        "cycle": None, "cycle_note": None, "phases": None, "spatiotemporal": None, "effort": None,
+        "comparison": None, "stick_figure": None,
+        "reference_curves": norms_block(request.reference, data_dir, request.hip, params.total_mass_kg),
+    }
+    try:
+        legs = both_legs(result, side)
+    except PathogaitError as exc:
+        out["cycle_note"] = exc.detail
+        return out
+    normal_legs = normal_cycles(request.gait, request.gains, request.max_steps, side)
+    cycle = legs[side]
+    if not result.walking:
+        out["cycle_note"] = "the last complete gait cycle before the walk failed"
+    std, own = dict(RANCHO_PHASES), model_phases(cycle.events_pct)
+    out["cycle"] = {
+        "percent": PERCENT.tolist(), "side": side, **cycle_curves(cycle),
+        "legs": {side: {**cycle_curves(leg), "toe_off_pct": leg.toe_off_pct} for side, leg in legs.items()},
+        "normal": None if normal_legs is None else {
+            side: {**cycle_curves(leg), "toe_off_pct": leg.toe_off_pct} for side, leg in normal_legs.items()},
+        "events_pct": cycle.events_pct,
+    }
+    out["phases"] = {"standard": phase_list(std), "model": phase_list(own),
+                     "model_toe_off_pct": cycle.toe_off_pct, "human_toe_off_pct": 62.0}
+    out["spatiotemporal"] = spatiotemporal(result, cycle)
+    out["effort"] = {side: _effort_with_change(effort(leg, own),
+                                               None if normal_legs is None else effort(normal_legs[side], own))
+                     for side, leg in legs.items()}
+    out["comparison"] = _comparisons(cycle, None if normal_legs is None else normal_legs[side], reference,
+                                     params, own)
+    out["stick_figure"] = stick_figure(result, cycle, params)
+    return out
+
+
+
+def _comparisons(cycle: LegCycle, normal: LegCycle | None, reference, params, model_phase_bounds) -> dict:
+    angles = _by_joint(cycle, ANGLES)
+    out = {"reference": compare_cycle(angles, reference, "angle"),
+           "reference_moments": compare_cycle(_by_joint(cycle, MOMENTS),
+                                              scale_moments(reference, params.total_mass_kg), "moment"),
+           "model_normal": None, "model_normal_moments": None, "percentile": None}
+    gps = out["reference"]["sagittal_gps"]
+    if reference.group == "adults" and gps is not None:
+        out["percentile"] = gps_percentile(gps, reference)
+    if normal is not None:
+        out["model_normal"] = compare_curves(angles, _by_joint(normal, ANGLES), phases=model_phase_bounds)
+        out["model_normal_moments"] = compare_curves(_by_joint(cycle, MOMENTS), _by_joint(normal, MOMENTS),
+                                                     phases=model_phase_bounds)
+    return out

@@ -1,0 +1,85 @@
+"""Analyses and sweeps through the worker pool: admission, wall-clock limit, JSON bodies ready to cache.
+
+Each runner first checks the reference (a cached result needs no check), then returns ``(body, cacheable)``:
+the encoded JSON body, and False when it reports a timeout (which depends on the load, not on the request).
+A sweep's points are analyses like those of POST /api/simulate and share its cache entries both ways.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+
+from starlette.concurrency import run_in_threadpool
+
+from pathogait.analysis import sweep
+from pathogait.analysis.request import AnalysisRequest
+from pathogait.clinical.norms import load_norms
+from pathogait.api.services import worker as jobs
+from pathogait.api.services.cache import ResultCache
+from pathogait.api.services.worker import encode
+from pathogait.api.services.pool import CallTimeout, WorkerPool
+from pathogait.api.schemas.responses import TIMEOUT
+
+
+def cache_key(kind: str, canonical: dict) -> str:
+    return kind + ":" + json.dumps(canonical, sort_keys=True, allow_nan=False)
+
+
+async def check_reference(request: AnalysisRequest, data_dir) -> None:
+    """Raise PathogaitError (→ 422) for an unknown reference or an option it lacks, before queuing."""
+    await run_in_threadpool(load_norms, request.reference, data_dir, request.hip)
+
+
+def timeout_result(request: AnalysisRequest, exc: CallTimeout) -> dict:
+    """What a simulation stopped by the wall-clock limit reports (the analysis' keys, nothing simulated)."""
+    return {"status": TIMEOUT, "message": f"{exc}: the server stopped it (PATHOGAIT_SIM_TIMEOUT_S)",
+            "input": request.canonical(), "preset": request.preset, "severity_pct": request.severity_pct,
+            "cycle": None, "cycle_note": None, "phases": None, "spatiotemporal": None, "effort": None,
+            "comparison": None, "stick_figure": None, "steps": []}
+
+
+async def analysis(pool: WorkerPool, request: AnalysisRequest, data_dir) -> tuple[bytes, bool]:
+    await check_reference(request, data_dir)
+    async with pool.admission():
+        return await _analysis_body(pool, request, data_dir)
+
+
+async def _analysis_body(pool: WorkerPool, request: AnalysisRequest, data_dir) -> tuple[bytes, bool]:
+    try:
+        return await pool.run(jobs.simulate_json, request, data_dir), True
+    except CallTimeout as exc:
+        return encode(timeout_result(request, exc)), False
+
+
+async def _point(pool: WorkerPool, cache: ResultCache, request: AnalysisRequest, data_dir) -> dict:
+    """One sweep point: the summary of the request's analysis, from (and into) the /api/simulate cache."""
+    (body, _), _ = await cache.get_or_compute(cache_key("simulate", request.canonical()),
+                                              lambda: _analysis_body(pool, request, data_dir),
+                                              keep=lambda value: value[1])
+    return sweep.summarise(json.loads(body))
+
+
+async def severity_sweep(pool: WorkerPool, cache: ResultCache, base: AnalysisRequest, severities: list[float],
+                         data_dir) -> tuple[bytes, bool]:
+    """The sweep's orchestration runs in a thread; each of its analyses is a cached pool call."""
+    loop = asyncio.get_running_loop()
+
+    async def batch(requests: list[AnalysisRequest]) -> list[dict]:
+        return list(await asyncio.gather(*(_point(pool, cache, r, data_dir) for r in requests)))
+
+    def evaluate(requests: list[AnalysisRequest]) -> list[dict]:
+        return asyncio.run_coroutine_threadsafe(batch(requests), loop).result()
+
+    await check_reference(base, data_dir)
+    async with pool.admission():
+        out = await run_in_threadpool(sweep.sweep, base, severities, data_dir=data_dir, evaluate=evaluate)
+    statuses = [p["status"] for p in out["points"] + out["threshold"]["probes"]]
+    return encode({"input": sweep_input(base, severities), **out}), TIMEOUT not in statuses
+
+
+def sweep_input(base: AnalysisRequest, severities: list[float]) -> dict:
+    """The canonical input of a sweep: the common request without its severity, and the severities."""
+    canonical = base.canonical()
+    del canonical["severity_pct"]
+    return {**canonical, "severities": severities}

@@ -1,0 +1,18 @@
+"""Functions the worker processes run (importable by name, so that the pool can send them)."""
+
+from __future__ import annotations
+
+import json
+
+from pathogait.analysis.request import AnalysisRequest
+from pathogait.analysis.analyse import analyse
+
+
+def encode(data) -> bytes:
+    """Compact JSON (no NaN) as bytes: a response body."""
+    return json.dumps(data, allow_nan=False, separators=(",", ":")).encode()
+
+
+def simulate_json(request: AnalysisRequest, data_dir) -> bytes:
+    """The analysis of ``request`` as a response body, encoded in the worker."""
+    return encode(analyse(request, data_dir))

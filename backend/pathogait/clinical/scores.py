@@ -1,0 +1,259 @@
+"""Comparison of one gait cycle with a reference: GVS, sagittal GPS, shape, timing, band and phase measures.
+
+Curves are 1-D arrays over the gait cycle, 101 samples (0, 1, ..., 100 %) or 51 (0, 2, ..., 100 %); when one
+side has 51 samples the 101-sample one is compared at every second sample. Angles are in deg; scores are in
+the curves' unit. The scores follow Baker et al. (2009) — GVS = RMS over the cycle of model minus reference
+mean, GPS = RMS of the joints' GVS — but over the sagittal plane only ("sagittal GPS"), so they are not
+comparable with published 3-D GPS values. Missing samples are NaN and make a score NaN; :func:`compare_cycle`
+reports them as null with a note, never as zero.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+from collections.abc import Mapping, Sequence
+from types import MappingProxyType
+
+import numpy as np
+
+from pathogait.errors import PathogaitError
+from pathogait.vocabulary import JOINTS
+from pathogait.clinical.phases import RANCHO_PHASES
+from pathogait.clinical.norms import Curve, Norms
+
+#: Rancho Los Amigos phases, % of the gait cycle (human standard).
+
+
+def _cycle(values, name: str) -> np.ndarray:
+    array = np.asarray(values, dtype=float)
+    if array.ndim != 1 or len(array) not in (51, 101):
+        raise PathogaitError(name, f"expected a gait cycle of 101 (or 51) samples, got shape {array.shape}")
+    return array
+
+
+def _aligned(*curves) -> list[np.ndarray]:
+    """The curves on a common grid: all 101 samples, or all 51 if any has 51 (every second of the others)."""
+    n = min(len(c) for c in curves)
+    return [c if len(c) == n else c[::2] for c in curves]
+
+
+def _pair(model, ref_mean) -> list[np.ndarray]:
+    return _aligned(_cycle(model, "model"), _cycle(ref_mean, "ref_mean"))
+
+
+def gait_variable_score(model, ref_mean) -> float:
+    """GVS: RMS over the cycle of ``model - ref_mean`` (Baker et al. 2009), in the curves' unit."""
+    model, ref_mean = _pair(model, ref_mean)
+    return float(np.sqrt(np.mean((model - ref_mean) ** 2)))
+
+
+def sagittal_gait_profile_score(gvs_by_joint: Mapping[str, float]) -> float:
+    """Sagittal GPS: RMS of the joints' GVS (not comparable with the published 3-D GPS)."""
+    return float(np.sqrt(np.mean(np.square(list(gvs_by_joint.values())))))
+
+
+def shape_correlation(model, ref_mean) -> float:
+    """Pearson correlation of the two curves over the cycle; NaN if either is constant or has NaN."""
+    model, ref_mean = _pair(model, ref_mean)
+    a, b = model - model.mean(), ref_mean - ref_mean.mean()
+    denominator = np.sqrt(np.sum(a * a) * np.sum(b * b))
+    return float(np.sum(a * b) / denominator) if denominator > 0 else float("nan")
+
+
+def timing_shift(model, ref_mean) -> float:
+    """Circular shift (% cycle) that best aligns the reference with the model, by cross-correlation.
+
+    Positive = the model lags the reference: ``model(t) ≈ ref_mean(t - shift)``. Uses the unique samples
+    (0 % up to one step before 100 %), so the resolution is the grid step (1 % or 2 %); range (-50, 50].
+    """
+    model, ref_mean = _pair(model, ref_mean)
+    if np.isnan(model).any() or np.isnan(ref_mean).any():
+        return float("nan")
+    a, b = model[:-1] - model[:-1].mean(), ref_mean[:-1] - ref_mean[:-1].mean()
+    xcorr = np.fft.irfft(np.fft.rfft(a) * np.conj(np.fft.rfft(b)), n=len(a))  # xcorr[k] = Σ a[t] b[t-k]
+    lag = int(np.argmax(xcorr))
+    if lag > len(a) // 2:
+        lag -= len(a)
+    return lag * 100.0 / len(a)
+
+
+def within_band(model, ref_mean, ref_sd, k: float = 1.0) -> float:
+    """Share of the cycle's samples (%) where ``|model - ref_mean| <= k * ref_sd``; NaN if any sample is NaN."""
+    model, ref_mean, ref_sd = _aligned(_cycle(model, "model"), _cycle(ref_mean, "ref_mean"),
+                                       _cycle(ref_sd, "ref_sd"))
+    distance = np.abs(model - ref_mean) / ref_sd
+    return float("nan") if np.isnan(distance).any() else float(100.0 * np.mean(distance <= k))
+
+
+def _phase_masks(phases: Mapping[str, tuple[float, float]], n: int) -> dict[str, np.ndarray]:
+    """Sample masks on an n-sample grid: start <= % < end (a phase ending at 100 % includes 100 %)."""
+    percent = np.linspace(0.0, 100.0, n)
+    masks = {}
+    for name, (start, end) in phases.items():
+        if not 0.0 <= start < end <= 100.0:
+            raise PathogaitError("phases", f"phase '{name}' must satisfy 0 <= start < end <= 100, got {start}, {end}")
+        masks[name] = (percent >= start) & ((percent < end) | ((end == 100.0) & (percent == 100.0)))
+    return masks
+
+
+def phase_deviations(model, ref_mean, ref_sd=None,
+                     phases: Mapping[str, tuple[float, float]] | None = None) -> dict[str, dict]:
+    """Mean of ``model - ref_mean`` per phase, in the curves' unit and (with ``ref_sd``) in SD units.
+
+    phases : name -> (start %, end %); default :data:`RANCHO_PHASES`. Pass phases placed from the model's
+    own events to use those instead. A phase with no sample gives NaN.
+    Returns name -> {"start", "end", "mean_deviation", "mean_deviation_sd" (None without ``ref_sd``)}.
+    """
+    phases = RANCHO_PHASES if phases is None else phases
+    model, ref_mean = _pair(model, ref_mean)
+    deviation = model - ref_mean
+    in_sd = None if ref_sd is None else deviation / _aligned(_cycle(ref_sd, "ref_sd"), deviation)[0]
+    out = {}
+    for name, mask in _phase_masks(phases, len(deviation)).items():
+        out[name] = {"start": float(phases[name][0]), "end": float(phases[name][1]),
+                     "mean_deviation": _mean(deviation[mask]),
+                     "mean_deviation_sd": None if in_sd is None else _mean(in_sd[mask])}
+    return out
+
+
+def _mean(values: np.ndarray) -> float:
+    return float(np.mean(values)) if len(values) else float("nan")
+
+
+def _json_ready(value, where: str, nulls: list[str]):
+    """Floats as floats, NaN as None (its path appended to ``nulls``); dicts recursively."""
+    if isinstance(value, dict):
+        return {k: _json_ready(v, f"{where}.{k}", nulls) for k, v in value.items()}
+    if isinstance(value, float) and not np.isfinite(value):
+        nulls.append(where)
+        return None
+    return value
+
+
+def _joint_curves(curves: Mapping[str, np.ndarray], joints: Sequence[str], name: str) -> dict[str, np.ndarray]:
+    """The curves of ``joints``, checked; PathogaitError naming ``name`` for a missing or misshapen one."""
+    missing = [joint for joint in joints if joint not in curves]
+    if missing:
+        raise PathogaitError(name, f"no curve for joint(s) {', '.join(missing)}; given: {', '.join(curves)}")
+    return {joint: _cycle(curves[joint], f"{name}.{joint}") for joint in joints}
+
+
+def _compare(model: dict[str, np.ndarray], means: Mapping[str, np.ndarray],
+             sds: Mapping[str, np.ndarray] | None, phases: Mapping[str, tuple[float, float]] | None) -> dict:
+    """Per-joint measures and the sagittal GPS (JSON-ready); SD-based measures are None without ``sds``."""
+    per_joint, notes, nulls = {}, [], []
+    for joint, a in model.items():
+        b, sd = means[joint], None if sds is None else sds[joint]
+        if np.isnan(a).any():
+            notes.append(f"{joint}: {int(np.isnan(a).sum())} of {len(a)} model samples are missing (NaN)")
+        per_joint[joint] = {
+            "samples": len(_pair(a, b)[0]), "gvs": gait_variable_score(a, b),
+            "correlation": shape_correlation(a, b), "timing_shift_percent": timing_shift(a, b),
+            "within_1sd_percent": None if sd is None else within_band(a, b, sd),
+            "phases": phase_deviations(a, b, sd, phases)}
+    gps = sagittal_gait_profile_score({j: m["gvs"] for j, m in per_joint.items()})
+    result = {"joints": _json_ready(per_joint, "joints", nulls),
+              "sagittal_gps": _json_ready(gps, "sagittal_gps", nulls)}
+    if nulls:
+        notes.append("not computable (NaN samples or a constant curve), reported as null: " + ", ".join(nulls))
+    if sds is None:
+        notes.append("the reference is a single curve without SD: SD-based measures are null")
+    return {**result, "notes": notes}
+
+
+def compare_cycle(model_curves: Mapping[str, np.ndarray], reference: Norms, quantity: str = "angle",
+                  joints: Sequence[str] = JOINTS, phases: Mapping[str, tuple[float, float]] | None = None) -> dict:
+    """Compare a model's gait cycle with a human reference (JSON-ready dict).
+
+    model_curves : joint -> (101,) or (51,) curve, in the reference's unit and sign convention (angles deg,
+        flexion/dorsiflexion positive; moments internal, extensor/plantarflexor positive).
+    Returns {"reference": labels, "quantity", "units", "conventions", "joints": joint -> {"samples", "gvs",
+    "correlation", "timing_shift_percent", "within_1sd_percent", "phases"}, "sagittal_gps", "notes"}; a NaN
+    measure is None and listed in the notes.
+    """
+    curves = {joint: reference.curve(joint, quantity) for joint in joints}
+    result = _compare(_joint_curves(model_curves, joints, "model_curves"), {j: c.mean for j, c in curves.items()},
+                      {j: c.sd for j, c in curves.items()}, phases)
+    return {"reference": {"id": reference.id, "title": reference.title, "group": reference.group,
+                          "population": reference.population, "side": reference.side, "hip": reference.hip},
+            "quantity": quantity, "units": {j: c.unit for j, c in curves.items()},
+            "conventions": {j: c.convention for j, c in curves.items()}, **result}
+
+
+def compare_curves(a: Mapping[str, np.ndarray], b: Mapping[str, np.ndarray], joints: Sequence[str] = JOINTS,
+                   phases: Mapping[str, tuple[float, float]] | None = None) -> dict:
+    """The measures of :func:`compare_cycle` for two model cycles, ``b`` taken as the reference mean (no SD).
+
+    E.g. a pathological gait against the model's own normal gait. a, b : joint -> (101,) or (51,) curve.
+    """
+    return _compare(_joint_curves(a, joints, "a"), _joint_curves(b, joints, "b"), None, phases)
+
+
+def normal_gps_distribution(reference: Norms, quantity: str = "angle",
+                            joints: Sequence[str] = JOINTS) -> np.ndarray:
+    """Leave-one-out sagittal GPS of each reference subject, (n_subjects,) (read-only; cached per reference).
+
+    Each subject's curves (per ``reference.side``; default both sides averaged per subject) are scored
+    against the NaN-aware mean of the other subjects. A subject with NaN samples scores NaN.
+    """
+    return _normal_gps_distribution(reference, quantity, tuple(joints))
+
+
+@functools.lru_cache(maxsize=16)
+def _normal_gps_distribution(reference: Norms, quantity: str, joints: tuple[str, ...]) -> np.ndarray:
+    subjects = [reference.curve(joint, quantity).subjects for joint in joints]
+    if any(s is None for s in subjects):
+        raise PathogaitError("reference", f"reference '{reference.id}' has no per-subject curves; "
+                                          "percentiles need one that has (fukuchi2018-adults)")
+    scores = np.empty(len(subjects[0]))
+    for i in range(len(scores)):
+        others = [np.nanmean(np.delete(s, i, axis=0), axis=0) for s in subjects]
+        scores[i] = sagittal_gait_profile_score(
+            {j: gait_variable_score(s[i], m) for j, s, m in zip(joints, subjects, others)})
+    scores.flags.writeable = False
+    return scores
+
+
+def gps_percentile(score: float, reference: Norms, quantity: str = "angle",
+                   joints: Sequence[str] = JOINTS) -> dict:
+    """Where a sagittal GPS lies among the reference subjects' leave-one-out scores (JSON-ready dict).
+
+    percentile = 100 (#normal < score + ½ #normal == score) / #normal; z = (score − mean) / SD (ddof = 1).
+    Subjects whose score is NaN (missing samples) are left out and counted in ``n_excluded``. Compute
+    ``score`` with :func:`compare_cycle` on the same reference, quantity and joints.
+    """
+    if not np.isfinite(score):
+        raise PathogaitError("score", f"score must be a finite number, got {score}")
+    scores = normal_gps_distribution(reference, quantity, joints)
+    normal = scores[np.isfinite(scores)]
+    percentile = 100.0 * (np.sum(normal < score) + 0.5 * np.sum(normal == score)) / len(normal)
+    mean, sd = float(np.mean(normal)), float(np.std(normal, ddof=1))
+    return {"score": float(score), "percentile": float(percentile), "z": (float(score) - mean) / sd,
+            "normal_mean": mean, "normal_sd": sd, "n_normal": int(len(normal)),
+            "n_excluded": int(len(scores) - len(normal)), "quantity": quantity, "joints": list(joints),
+            "method": (f"leave-one-out sagittal GPS of each of {reference.id}'s subjects (side: "
+                       f"{reference.side}) against the mean of the others")}
+
+
+def scale_moments(reference: Norms, body_mass_kg: float) -> Norms:
+    """The reference with its moment curves (N.m/kg) multiplied by ``body_mass_kg``, in N.m.
+
+    For comparison with model joint torques (the biped's total mass is 40 kg). The title names the mass and
+    the population group ("adults" or "children"); other quantities are unchanged.
+    """
+    if not (np.isfinite(body_mass_kg) and body_mass_kg > 0):
+        raise PathogaitError("body_mass_kg", f"must be a positive number of kg, got {body_mass_kg}")
+
+    def scaled(curve: Curve) -> Curve:
+        arrays = {"mean": curve.mean, "sd": curve.sd, "subjects": curve.subjects}
+        arrays = {k: None if v is None else v * body_mass_kg for k, v in arrays.items()}
+        for array in arrays.values():
+            if array is not None:
+                array.setflags(write=False)
+        return dataclasses.replace(curve, unit="N.m", **arrays)
+
+    curves = {key: scaled(c) if key[1] == "moment" else c for key, c in reference.curves.items()}
+    return dataclasses.replace(
+        reference, curves=MappingProxyType(curves),
+        title=f"{reference.title}; moments scaled to {body_mass_kg:g} kg body mass ({reference.group})")
