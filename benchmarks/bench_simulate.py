@@ -25,10 +25,10 @@ import time
 
 import numpy as np
 
-from pathogait.engine.compiled import step as fast
 from pathogait.clinical import cycle as gaitcycle
-from pathogait.engine import walk as sim
 from pathogait.clinical.presets import PRESETS, build_pathology, knee_extension_peak_nm
+from pathogait.engine import walk as sim
+from pathogait.engine.compiled import step as fast
 from pathogait.engine.options import SimulationOptions
 from pathogait.engine.walk import simulate
 

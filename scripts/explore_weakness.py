@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import argparse
 
-from pathogait.control.sliding_mode import LAWS, ControllerGains
 from pathogait.clinical.pathology import SIDES, MuscleModifier, Pathology
+from pathogait.control.sliding_mode import LAWS, ControllerGains
 from pathogait.engine.options import SimulationOptions
 from pathogait.engine.walk import simulate
 

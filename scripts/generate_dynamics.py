@@ -19,8 +19,9 @@ from pathlib import Path
 
 import sympy as sp
 from codegen_cli import run
-from pathogait.physics import model
 from sympy.printing.pycode import PythonCodePrinter
+
+from pathogait.physics import model
 
 OUT = Path(__file__).resolve().parents[1] / "backend" / "pathogait" / "physics" / "_generated_dynamics.py"
 

@@ -5,14 +5,19 @@ import numpy as np
 import pytest
 import scipy.integrate
 
-from pathogait.physics import dynamics
-from pathogait.engine.compiled import step as fast, ode as fast_ode
-from pathogait.engine.compiled import kernel as fk
 from pathogait.control.actuation import TorqueLimits, apply_limits
+from pathogait.control.constraints import (
+    ConstraintTargets,
+    GaitParameters,
+    constrained_velocity,
+    constraint_kinematics,
+    initial_configuration,
+)
 from pathogait.control.sliding_mode import ControllerGains, StepStart, commanded_torque
-from pathogait.control.constraints import (ConstraintTargets, GaitParameters, constrained_velocity,
-                                           constraint_kinematics)
-from pathogait.control.constraints import initial_configuration
+from pathogait.engine.compiled import kernel as fk
+from pathogait.engine.compiled import ode as fast_ode
+from pathogait.engine.compiled import step as fast
+from pathogait.physics import dynamics
 from pathogait.physics.model import BipedParameters, point_jacobian, point_jacobian_rate, point_position
 
 PARAMS = BipedParameters()

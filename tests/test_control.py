@@ -4,10 +4,16 @@ import numpy as np
 import pytest
 from scipy.optimize import fsolve
 
-from pathogait.physics import dynamics
+from pathogait.control.constraints import (
+    ConstraintTargets,
+    GaitParameters,
+    StepLengthReading,
+    constrained_velocity,
+    constraint_kinematics,
+    initial_configuration,
+)
 from pathogait.control.sliding_mode import LAWS, ControllerGains, StepStart, commanded_torque, error_trajectory
-from pathogait.control.constraints import (ConstraintTargets, GaitParameters, StepLengthReading,
-                                           constrained_velocity, constraint_kinematics, initial_configuration)
+from pathogait.physics import dynamics
 from pathogait.physics.model import BipedParameters
 
 PARAMS = BipedParameters()

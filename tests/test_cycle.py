@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from pathogait.clinical.cycle import ANGLES, PERCENT, leg_cycle
-from pathogait.clinical.phases import RANCHO_PHASES, model_phases
 from pathogait.clinical.effort import effort
+from pathogait.clinical.phases import RANCHO_PHASES, model_phases
 from pathogait.clinical.spatiotemporal import spatiotemporal
 from pathogait.control.constraints import GaitParameters
 from pathogait.engine.options import SimulationOptions

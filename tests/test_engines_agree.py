@@ -5,16 +5,16 @@ import functools
 import numpy as np
 import pytest
 
-from pathogait.engine.compiled import step as fast
-from pathogait.engine import walk as sim
-from pathogait.engine.compiled import kernel as fk
-from pathogait.control.sliding_mode import ControllerGains
-from pathogait.errors import PathogaitError
-from pathogait.control.constraints import GaitParameters
 from pathogait.clinical.pathology import MuscleModifier, Pathology
 from pathogait.clinical.presets import build_pathology
+from pathogait.control.constraints import GaitParameters
+from pathogait.control.sliding_mode import ControllerGains
+from pathogait.engine import walk as sim
+from pathogait.engine.compiled import kernel as fk
+from pathogait.engine.compiled import step as fast
 from pathogait.engine.options import SimulationOptions
 from pathogait.engine.walk import simulate
+from pathogait.errors import PathogaitError
 
 needs_numba = pytest.mark.skipif(not fast.AVAILABLE, reason=f"compiled engine unavailable: {fast.UNAVAILABLE_REASON}")
 # poliomyelitis-like: right knee extension capped at 25 N m, hip extensors of both legs at 75 % strength

@@ -5,8 +5,14 @@ import pytest
 
 from pathogait.control.constraints import GaitParameters, constrained_velocity, initial_configuration
 from pathogait.physics.impact import R, extended_mass_matrix, impact
-from pathogait.physics.model import (B, BipedParameters, kinetic_energy_from_links, point_jacobian, point_position,
-                                     positions)
+from pathogait.physics.model import (
+    B,
+    BipedParameters,
+    kinetic_energy_from_links,
+    point_jacobian,
+    point_position,
+    positions,
+)
 
 PARAMS = BipedParameters()
 

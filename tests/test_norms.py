@@ -8,8 +8,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pathogait.errors import PathogaitError
 from pathogait.clinical.norms import PERCENT, list_norms, load_norms, read_curves
+from pathogait.errors import PathogaitError
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT / "data" / "reference"

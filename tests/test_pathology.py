@@ -4,10 +4,10 @@
 import numpy as np
 import pytest
 
+from pathogait.clinical.pathology import MuscleModifier, Pathology, classify
+from pathogait.clinical.presets import PRESETS, build_pathology
 from pathogait.control.actuation import TorqueLimits, apply_limits
 from pathogait.errors import PathogaitError
-from pathogait.clinical.pathology import Pathology, MuscleModifier, classify
-from pathogait.clinical.presets import PRESETS, build_pathology
 
 # (torque index, sign) → (joint, action, whose leg) written out by anatomy, independently of TORQUE_ROLES
 EXPECTED = {

@@ -3,14 +3,14 @@
 import numpy as np
 import pytest
 
-from pathogait.analysis.request import AnalysisRequest
 from pathogait.analysis.analyse import analyse, pathology_for
 from pathogait.analysis.normal import normal_walk
-from pathogait.paper.claims import REPRODUCED, evaluate
+from pathogait.analysis.request import AnalysisRequest
+from pathogait.analysis.sweep import sweep
 from pathogait.clinical.pathology import classify
 from pathogait.engine.options import SimulationOptions
 from pathogait.engine.walk import simulate
-from pathogait.analysis.sweep import sweep
+from pathogait.paper.claims import REPRODUCED, evaluate
 
 STEPS = 20
 

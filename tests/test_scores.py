@@ -5,12 +5,23 @@ import json
 import numpy as np
 import pytest
 
-from pathogait.clinical.scores import (JOINTS, RANCHO_PHASES, compare_curves, compare_cycle, gait_variable_score,
-                                       gps_percentile, normal_gps_distribution, phase_deviations,
-                                       sagittal_gait_profile_score, scale_moments, shape_correlation, timing_shift,
-                                       within_band)
-from pathogait.errors import PathogaitError
 from pathogait.clinical.norms import load_norms
+from pathogait.clinical.scores import (
+    JOINTS,
+    RANCHO_PHASES,
+    compare_curves,
+    compare_cycle,
+    gait_variable_score,
+    gps_percentile,
+    normal_gps_distribution,
+    phase_deviations,
+    sagittal_gait_profile_score,
+    scale_moments,
+    shape_correlation,
+    timing_shift,
+    within_band,
+)
+from pathogait.errors import PathogaitError
 
 
 @pytest.fixture(scope="module")

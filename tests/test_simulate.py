@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 
 from pathogait.control.constraints import GaitParameters
-from pathogait.physics.model import BipedParameters, point_position
 from pathogait.engine.options import SimulationOptions
 from pathogait.engine.results import Status
 from pathogait.engine.walk import simulate
+from pathogait.physics.model import BipedParameters, point_position
 
 
 @pytest.fixture(scope="module")

@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import pytest
 
-from pathogait.analysis.request import AnalysisRequest
 from pathogait.analysis.analyse import analyse
-from pathogait.errors import PathogaitError
-from pathogait.control.constraints import GaitParameters
-from pathogait.clinical.presets import PRESETS
+from pathogait.analysis.request import AnalysisRequest
 from pathogait.analysis.sweep import evaluate_point, summarise, sweep
+from pathogait.clinical.presets import PRESETS
+from pathogait.control.constraints import GaitParameters
+from pathogait.errors import PathogaitError
 
 POLIO = AnalysisRequest(preset="poliomyelitis", max_steps=3)
 LIMIT = PRESETS["poliomyelitis"].max_severity_pct

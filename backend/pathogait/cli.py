@@ -6,9 +6,9 @@ import argparse
 import json
 import sys
 
-from pathogait.errors import PathogaitError
-from pathogait.control.constraints import GaitParameters, StepLengthReading
 from pathogait.clinical.presets import PRESETS
+from pathogait.control.constraints import GaitParameters, StepLengthReading
+from pathogait.errors import PathogaitError
 
 
 def _add_gait_options(parser: argparse.ArgumentParser) -> None:

@@ -5,9 +5,9 @@ from __future__ import annotations
 import pytest
 
 from pathogait.api.schemas.requests import MAX_CUSTOM, MAX_SEVERITIES, MAX_SEVERITY_PCT, MAX_STEPS
-from pathogait.errors import PathogaitError
 from pathogait.clinical.presets import PRESETS
 from pathogait.engine.options import SimulationOptions
+from pathogait.errors import PathogaitError
 
 POLIO_MAX = PRESETS["poliomyelitis"].max_severity_pct
 ERROR_KEYS = {"ok", "status", "error", "message", "errors"}

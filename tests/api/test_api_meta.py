@@ -5,8 +5,8 @@ from __future__ import annotations
 import math
 
 from pathogait import __version__
-from pathogait.clinical.presets import PRESETS
 from pathogait.clinical.norms import list_norms
+from pathogait.clinical.presets import PRESETS
 
 
 def test_health_reports_version_and_pool(client):

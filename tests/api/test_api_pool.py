@@ -10,8 +10,8 @@ import time
 import pytest
 
 from pathogait.api.services.pool import CallTimeout, PoolFull, WorkerDied, WorkerError, WorkerPool
-from pathogait.errors import PathogaitError
 from pathogait.control.constraints import GaitParameters
+from pathogait.errors import PathogaitError
 
 
 async def _with_pool(body, size=1, queue_size=0, timeout_s=30.0):

@@ -12,11 +12,12 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Callable, Sequence
 
-from pathogait.analysis.request import AnalysisRequest
 from pathogait.analysis.analyse import analyse
-from pathogait.errors import PathogaitError
+from pathogait.analysis.request import AnalysisRequest
 from pathogait.clinical.presets import PRESETS
 from pathogait.engine.results import WALKING_STATUSES as WALKING
+from pathogait.errors import PathogaitError
+
 TOLERANCE_PCT = 1.0
 
 Evaluate = Callable[[list[AnalysisRequest]], list[dict]]

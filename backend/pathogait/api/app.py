@@ -9,11 +9,11 @@ from fastapi.middleware.cors import CORSMiddleware
 
 from pathogait import __version__
 from pathogait.api import errors
-from pathogait.api.services.cache import ResultCache
-from pathogait.api.frontend import mount_frontend
 from pathogait.api.body_limit import BodyLimit
-from pathogait.api.services.pool import WorkerPool
+from pathogait.api.frontend import mount_frontend
 from pathogait.api.routes import api_router
+from pathogait.api.services.cache import ResultCache
+from pathogait.api.services.pool import WorkerPool
 from pathogait.api.settings import Settings
 
 DESCRIPTION = ("Pathological gait from a five-link biped walking simulator (Ephanov & Hurmuzlu 2001): simulate a "

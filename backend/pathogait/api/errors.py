@@ -19,8 +19,8 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException
 
-from pathogait.errors import PathogaitError
 from pathogait.api.services.pool import PoolFull, WorkerDied
+from pathogait.errors import PathogaitError
 
 log = logging.getLogger("pathogait.api")
 

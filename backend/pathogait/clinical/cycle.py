@@ -17,10 +17,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from pathogait.engine.results import SimulationResult
 from pathogait.errors import PathogaitError
 from pathogait.physics.model import B, BipedParameters, point_positions
 from pathogait.vocabulary import SIDES, other_side
-from pathogait.engine.results import SimulationResult
 
 PERCENT = np.linspace(0.0, 100.0, 101)
 

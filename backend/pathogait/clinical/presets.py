@@ -16,10 +16,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pathogait.errors import PathogaitError
 from pathogait.clinical.pathology import MuscleModifier, Pathology
-from pathogait.vocabulary import SIDES
 from pathogait.engine.results import SimulationResult
+from pathogait.errors import PathogaitError
+from pathogait.vocabulary import SIDES
 
 #: Paper §4.4: the knee-extension cap of 25 N m was "approximately 16 % of the maximum knee extension torque
 #: for the normal cycle"; the cap is kept as that fraction so that it scales with the model.

@@ -17,10 +17,10 @@ from types import MappingProxyType
 
 import numpy as np
 
+from pathogait.clinical.norms import Curve, Norms
+from pathogait.clinical.phases import RANCHO_PHASES
 from pathogait.errors import PathogaitError
 from pathogait.vocabulary import JOINTS
-from pathogait.clinical.phases import RANCHO_PHASES
-from pathogait.clinical.norms import Curve, Norms
 
 #: Rancho Los Amigos phases, % of the gait cycle (human standard).
 

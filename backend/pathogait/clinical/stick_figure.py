@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 from pathogait.clinical.cycle import PERCENT, LegCycle
-from pathogait.physics.model import BipedParameters, point_positions
 from pathogait.engine.results import SimulationResult
+from pathogait.physics.model import BipedParameters, point_positions
 
 POINTS = ("stance_foot", "stance_knee", "hip", "torso_top", "swing_knee", "swing_tip")
 

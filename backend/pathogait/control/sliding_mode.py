@@ -26,11 +26,10 @@ from typing import NamedTuple
 
 import numpy as np
 
-from pathogait.physics import _generated_dynamics as gen
-from pathogait.errors import PathogaitError
 from pathogait.control.constraints import ConstraintTargets, constraint_kinematics
+from pathogait.errors import PathogaitError
+from pathogait.physics import _generated_dynamics as gen
 from pathogait.physics.model import BipedParameters
-
 
 LAWS = ("slotine_li", "computed_torque")
 

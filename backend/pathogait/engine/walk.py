@@ -12,8 +12,7 @@ from typing import Protocol
 import numpy as np
 
 from pathogait.control.actuation import TorqueLimits
-from pathogait.control.constraints import (ConstraintTargets, GaitParameters, constrained_velocity,
-                                           initial_configuration)
+from pathogait.control.constraints import ConstraintTargets, GaitParameters, constrained_velocity, initial_configuration
 from pathogait.control.sliding_mode import ControllerGains
 from pathogait.engine.compiled import step as compiled
 from pathogait.engine.options import SimulationOptions

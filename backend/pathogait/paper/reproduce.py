@@ -6,12 +6,12 @@ from pathlib import Path
 
 import pandas as pd
 
-from pathogait.analysis.request import AnalysisRequest
 from pathogait.analysis.analyse import analyse
+from pathogait.analysis.request import AnalysisRequest
+from pathogait.analysis.sweep import WALKING, sweep
+from pathogait.control.constraints import GaitParameters
 from pathogait.paper.claims import CLAIMS, evaluate
 from pathogait.paper.figures import cycle_figure
-from pathogait.control.constraints import GaitParameters
-from pathogait.analysis.sweep import WALKING, sweep
 
 CASES = ("normal", "myelodysplasia", "poliomyelitis", "poliomyelitis_hyperextension")
 #: (file stem, title, curves, cases, with the human band)

@@ -10,11 +10,11 @@ from starlette.concurrency import run_in_threadpool
 
 from pathogait import __version__
 from pathogait.analysis.request import AnalysisRequest
-from pathogait.clinical.presets import PRESETS
-from pathogait.clinical.norms import HIP_OPTIONS, NORM_SIDES, list_norms, load_norms
 from pathogait.api.deps import CacheDep, PoolDep, SettingsDep
 from pathogait.api.errors import FieldHTTPException
 from pathogait.api.schemas.responses import ErrorOut, HealthOut, PresetOut, ReferenceOut, ReferenceSummaryOut
+from pathogait.clinical.norms import HIP_OPTIONS, NORM_SIDES, list_norms, load_norms
+from pathogait.clinical.presets import PRESETS
 
 router = APIRouter(tags=["meta"])
 _DEFAULT = AnalysisRequest()

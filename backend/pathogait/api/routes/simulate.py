@@ -7,11 +7,11 @@ from typing import Literal
 
 from fastapi import APIRouter, Query, Response
 
-from pathogait.api.services import dispatch as runs
 from pathogait.api.deps import CacheDep, PoolDep, SettingsDep
 from pathogait.api.export import cycle_csv
 from pathogait.api.schemas.requests import SimulateIn
 from pathogait.api.schemas.responses import ErrorOut, SimulateOut
+from pathogait.api.services import dispatch as runs
 
 router = APIRouter(tags=["simulation"])
 CACHE_HEADER = "X-Pathogait-Cache"

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 from fastapi import APIRouter, Response
 
-from pathogait.api.services import dispatch as runs
 from pathogait.api.deps import CacheDep, PoolDep, SettingsDep
+from pathogait.api.routes.simulate import CACHE_HEADER, ERRORS
 from pathogait.api.schemas.requests import SweepIn
 from pathogait.api.schemas.responses import SweepOut
-from pathogait.api.routes.simulate import CACHE_HEADER, ERRORS
+from pathogait.api.services import dispatch as runs
 
 router = APIRouter(tags=["simulation"])
 

@@ -11,11 +11,11 @@ from typing import Annotated, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
 from pathogait.analysis.request import AnalysisRequest
-from pathogait.control.constraints import GAIT_RANGES, GaitParameters, StepLengthReading
-from pathogait.clinical.pathology import ACTIONS, MuscleModifier
-from pathogait.vocabulary import JOINTS, SIDES
-from pathogait.clinical.presets import PRESETS
 from pathogait.clinical.norms import HIP_OPTIONS
+from pathogait.clinical.pathology import ACTIONS, MuscleModifier
+from pathogait.clinical.presets import PRESETS
+from pathogait.control.constraints import GAIT_RANGES, GaitParameters, StepLengthReading
+from pathogait.vocabulary import JOINTS, SIDES
 
 #: SimulationOptions accepts 1..500 steps (tests pin the agreement).
 MAX_STEPS = 500

@@ -14,12 +14,12 @@ from starlette.concurrency import run_in_threadpool
 
 from pathogait.analysis import sweep
 from pathogait.analysis.request import AnalysisRequest
-from pathogait.clinical.norms import load_norms
+from pathogait.api.schemas.responses import TIMEOUT
 from pathogait.api.services import worker as jobs
 from pathogait.api.services.cache import ResultCache
-from pathogait.api.services.worker import encode
 from pathogait.api.services.pool import CallTimeout, WorkerPool
-from pathogait.api.schemas.responses import TIMEOUT
+from pathogait.api.services.worker import encode
+from pathogait.clinical.norms import load_norms
 
 
 def cache_key(kind: str, canonical: dict) -> str:

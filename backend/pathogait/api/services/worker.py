@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import json
 
-from pathogait.analysis.request import AnalysisRequest
 from pathogait.analysis.analyse import analyse
+from pathogait.analysis.request import AnalysisRequest
 
 
 def encode(data) -> bytes:

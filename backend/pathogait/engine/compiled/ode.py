@@ -20,9 +20,22 @@ import math
 import numpy as np
 
 from pathogait.engine.compiled import _generated, kernel
-from pathogait.engine.compiled.kernel import (accelerations, com_acceleration, event_values, events_of_terms,
-                                              exact_singular_margin, jit, jit_nrt, limit_margin, numba, rhs,
-                                              start_errors, surface_state, torque_margin, workspace)
+from pathogait.engine.compiled.kernel import (
+    accelerations,
+    com_acceleration,
+    event_values,
+    events_of_terms,
+    exact_singular_margin,
+    jit,
+    jit_nrt,
+    limit_margin,
+    numba,
+    rhs,
+    start_errors,
+    surface_state,
+    torque_margin,
+    workspace,
+)
 
 # Dormand & Prince (1980) RK5(4)7M tableau, error weights and Shampine's dense output (as scipy.integrate.RK45).
 RK_C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0])  # with the FSAL stage

@@ -21,11 +21,11 @@ from typing import NamedTuple
 
 import numpy as np
 
+from pathogait.control.actuation import TorqueLimits
+from pathogait.control.constraints import ConstraintTargets
+from pathogait.control.sliding_mode import ControllerGains
 from pathogait.engine.compiled import kernel as fk
 from pathogait.engine.compiled import ode
-from pathogait.control.actuation import TorqueLimits
-from pathogait.control.sliding_mode import ControllerGains
-from pathogait.control.constraints import ConstraintTargets
 from pathogait.engine.options import EVENTS
 from pathogait.engine.steps import StepRun, StepStop, sample_times
 from pathogait.physics.model import BipedParameters
