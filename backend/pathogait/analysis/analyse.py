@@ -16,7 +16,7 @@ from pathogait.clinical.cycle import ANGLES, MOMENTS, PERCENT, LegCycle, both_le
 from pathogait.clinical.effort import effort
 from pathogait.clinical.norms import load_norms
 from pathogait.clinical.pathology import Pathology
-from pathogait.clinical.phases import RANCHO_PHASES, model_phases
+from pathogait.clinical.phases import HUMAN_TOE_OFF_PCT, RANCHO_PHASES, model_phases
 from pathogait.clinical.presets import build_pathology, knee_extension_peak_nm
 from pathogait.clinical.scores import compare_curves, compare_cycle, gps_percentile, scale_moments
 from pathogait.clinical.spatiotemporal import spatiotemporal
@@ -93,7 +93,7 @@ def analyse(request: AnalysisRequest, data_dir=None, params: BipedParameters = B
         "events_pct": cycle.events_pct,
     }
     out["phases"] = {"standard": phase_list(std), "model": phase_list(own),
-                     "model_toe_off_pct": cycle.toe_off_pct, "human_toe_off_pct": 62.0}
+                     "model_toe_off_pct": cycle.toe_off_pct, "human_toe_off_pct": HUMAN_TOE_OFF_PCT}
     out["spatiotemporal"] = spatiotemporal(result, cycle)
     out["effort"] = {side: _effort_with_change(effort(leg, own),
                                                None if normal_legs is None else effort(normal_legs[side], own))

@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 from pathogait.analysis.serialise import gait_dict
 from pathogait.clinical.pathology import MuscleModifier
-from pathogait.clinical.presets import PRESETS
+from pathogait.clinical.presets import PAPER_SEVERITY_PCT, PRESETS
 from pathogait.control.constraints import GaitParameters
 from pathogait.control.sliding_mode import ControllerGains
 from pathogait.errors import PathogaitError
@@ -21,7 +21,7 @@ class AnalysisRequest:
 
     gait: GaitParameters = field(default_factory=GaitParameters)
     preset: str = "normal"
-    severity_pct: float = 100.0
+    severity_pct: float = PAPER_SEVERITY_PCT
     side: str = "right"  # affected leg of a one-sided preset; the leg whose cycle is plotted first
     custom: tuple[MuscleModifier, ...] = ()
     reference: str = DEFAULT_REFERENCE

@@ -9,6 +9,11 @@ RANCHO_PHASES = MappingProxyType({
     "IC": (0.0, 2.0), "LR": (2.0, 12.0), "MSt": (12.0, 31.0), "TSt": (31.0, 50.0),
     "PSw": (50.0, 62.0), "ISw": (62.0, 75.0), "MSw": (75.0, 87.0), "TSw": (87.0, 100.0),
 })
+#: The phases' long names (Perry 1992), in the order of RANCHO_PHASES.
+PHASE_LONG_NAMES = MappingProxyType({
+    "IC": "initial contact", "LR": "loading response", "MSt": "mid stance", "TSt": "terminal stance",
+    "PSw": "pre-swing", "ISw": "initial swing", "MSw": "mid swing", "TSw": "terminal swing",
+})
 #: Human toe-off (% of the cycle) of the standard phases.
 HUMAN_TOE_OFF_PCT = 62.0
 

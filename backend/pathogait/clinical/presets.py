@@ -21,6 +21,8 @@ from pathogait.engine.results import SimulationResult
 from pathogait.errors import PathogaitError
 from pathogait.vocabulary import SIDES
 
+#: The severity (%) of the paper's case; 0 % is the normal gait.
+PAPER_SEVERITY_PCT = 100.0
 #: Paper §4.4: the knee-extension cap of 25 N m was "approximately 16 % of the maximum knee extension torque
 #: for the normal cycle"; the cap is kept as that fraction so that it scales with the model.
 POLIO_CAP_FRACTION = 0.16
@@ -46,7 +48,7 @@ PRESETS = {
     p.name: p
     for p in (
         Preset("normal", "Normal gait", "The model's normal gait (σ = 0.2 rad, SL = 0.8 m, Hm = 0.05 m, "
-               "Vp = 1.4 m/s): the controller's torques are delivered unchanged.", "§4.1", False, 100.0,
+               "Vp = 1.4 m/s): the controller's torques are delivered unchanged.", "§4.1", False, PAPER_SEVERITY_PCT,
                "no torque modification"),
         Preset("myelodysplasia", "Myelodysplasia (soleus and hip-extensor weakness)",
                "Weak hip extensors and soleus (an ankle extensor) on both legs, as in myelodysplasia "
@@ -55,18 +57,18 @@ PRESETS = {
                "gait constraints are unchanged. Clinically: excessive knee and hip "
                "flexion at initial contact and loading response, then excessive knee flexion with reduced hip "
                "flexion in mid and terminal stance.", "§4.3", False,
-               100.0 / (1 - MYELO_HIP_EXTENSOR_KEPT),
+               PAPER_SEVERITY_PCT / (1 - MYELO_HIP_EXTENSOR_KEPT),
                "hip extensors keep 25 %, ankle extensors keep 90 % of the commanded torque, both legs"),
         Preset("poliomyelitis", "Poliomyelitis (quadriceps insufficiency)",
                "Partial paralysis of the quadriceps of one leg: its knee-extension torque saturates at 16 % of "
                "the normal gait's maximum (the paper's 25 N m). Clinically: excessive knee and hip flexion "
                "in swing, incomplete knee extension in terminal swing.", "§4.4", True,
-               100.0 / (1 - POLIO_CAP_FRACTION),
+               PAPER_SEVERITY_PCT / (1 - POLIO_CAP_FRACTION),
                "knee-extension torque of the affected leg capped at 16 % of the normal maximum"),
         Preset("poliomyelitis_hyperextension", "Poliomyelitis with stance-knee hyperextension",
                "The polio quadriceps cap with the affected knee hyperextended in stance (σ = −0.15 rad), the "
                "compensation polio patients use: the model then needs markedly less knee and hip torque.",
-               "§4.4, Fig. 5", True, 100.0 / (1 - POLIO_CAP_FRACTION),
+               "§4.4, Fig. 5", True, PAPER_SEVERITY_PCT / (1 - POLIO_CAP_FRACTION),
                "as poliomyelitis, and stance-knee bias −0.15 rad on the affected leg"),
     )
 }
@@ -99,7 +101,7 @@ def build_pathology(name: str, severity_pct: float, side: str = "right", *, knee
     if not (isinstance(severity_pct, (int, float)) and 0 <= severity_pct <= preset.max_severity_pct):
         raise PathogaitError("severity", f"must be in [0, {preset.max_severity_pct:.0f}] % for {name}, "
                                          f"got {severity_pct!r}")
-    s = severity_pct / 100.0
+    s = severity_pct / PAPER_SEVERITY_PCT
     if name == "normal" or s == 0:
         return Pathology()
     if name == "myelodysplasia":
