@@ -1,12 +1,23 @@
-"""GET endpoints: health, presets, references, OpenAPI, the dashboard at / and CORS."""
+"""GET endpoints: health, meta, presets, references, OpenAPI, the dashboard at / and CORS."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
+import pytest
+from pydantic import ValidationError
+
 from pathogait import __version__
-from pathogait.clinical.norms import list_norms
+from pathogait.analysis.request import AnalysisRequest
+from pathogait.analysis.sweep import TOLERANCE_PCT
+from pathogait.api.schemas.requests import MAX_CUSTOM, MAX_SEVERITIES, MAX_STEPS, SimulateIn
+from pathogait.clinical.norms import HIP_OPTIONS, list_norms
+from pathogait.clinical.pathology import ACTIONS, MuscleModifier
+from pathogait.clinical.phases import HUMAN_TOE_OFF_PCT, RANCHO_PHASES
 from pathogait.clinical.presets import PRESETS
+from pathogait.control.constraints import GAIT_RANGES, GaitParameters, StepLengthReading
+from pathogait.vocabulary import JOINTS, SIDES
 
 
 def test_health_reports_version_and_pool(client):
@@ -15,6 +26,77 @@ def test_health_reports_version_and_pool(client):
     body = r.json()
     assert body["status"] == "ok" and body["version"] == __version__
     assert body["workers"] == 2 and body["capacity"] == 2 + 16
+
+
+#: The gait fields of a request and the core's names for them.
+CORE_GAIT = {"step_length": "step_length_m", "speed": "speed_m_s", "clearance": "clearance_m",
+             "knee_bias": "knee_bias_rad"}
+
+
+def test_meta_states_the_core_constants(client):
+    meta = client.get("/api/meta").json()
+    core, gait = AnalysisRequest(), GaitParameters()
+    assert [f["name"] for f in meta["gait"]] == list(CORE_GAIT)
+    for field in meta["gait"]:
+        name = CORE_GAIT[field["name"]]
+        assert (field["min"], field["max"]) == GAIT_RANGES[name] and field["default"] == getattr(gait, name)
+        assert field["label"] and field["unit"] and 0 < field["step"] < field["max"] - field["min"]
+    assert [r["value"] for r in meta["step_length_readings"]] == [r.value for r in StepLengthReading]
+    assert meta["default_step_length_reading"] == gait.step_length_reading.value
+    assert (meta["max_steps"]["min"], meta["max_steps"]["max"], meta["max_steps"]["default"]) == (1, MAX_STEPS, 40)
+    assert meta["max_steps"]["default"] == core.max_steps
+    severity = meta["severity"]
+    assert severity["min"] == 0 and severity["max"] == max(p.max_severity_pct for p in PRESETS.values())
+    assert severity["default"] == core.severity_pct == meta["paper_severity_pct"] == 100
+    assert meta["default_preset"] == core.preset and meta["default_side"] == core.side
+    assert [s["value"] for s in meta["sides"]] == list(SIDES)
+    assert meta["joints"] == list(JOINTS) and meta["actions"] == list(ACTIONS)
+    kinds = {k["name"]: k for k in meta["modifier_kinds"]}
+    assert set(kinds) == {f.name for f in dataclasses.fields(MuscleModifier)} - {"joint", "action", "side"}
+    assert (kinds["strength"]["min"], kinds["strength"]["max"]) == (0, 1)
+    assert (kinds["max_torque_nm"]["min"], kinds["max_torque_nm"]["max"]) == (0, None)
+    assert meta["max_custom"] == MAX_CUSTOM == len(JOINTS) * len(ACTIONS) * len(SIDES)
+    assert meta["max_sweep_severities"] == MAX_SEVERITIES and meta["sweep_tolerance_pct"] == TOLERANCE_PCT
+    assert [h["value"] for h in meta["hip_options"]] == list(HIP_OPTIONS) and meta["default_hip"] == core.hip
+    assert meta["default_reference"] == core.reference in [r["id"] for r in list_norms()]
+    assert {p["name"]: (p["start_pct"], p["end_pct"]) for p in meta["phases"]} == dict(RANCHO_PHASES)
+    assert all(p["long_name"] for p in meta["phases"]) and meta["human_toe_off_pct"] == HUMAN_TOE_OFF_PCT
+
+
+def _body(field: str, value) -> dict:
+    """A POST /api/simulate body setting one meta field (its dotted place in the request)."""
+    place = {"max_steps": ("max_steps",), "severity": ("pathology", "severity"),
+             **{name: ("gait", name) for name in CORE_GAIT}}[field]
+    body = value
+    for key in reversed(place):
+        body = {key: body}
+    if place[0] == "pathology":
+        body["pathology"]["preset"] = max(PRESETS, key=lambda p: PRESETS[p].max_severity_pct)
+    return body
+
+
+def test_meta_bounds_are_the_ones_the_api_enforces(client):
+    meta = client.get("/api/meta").json()
+    fields = meta["gait"] + [meta["max_steps"], meta["severity"]]
+    for field in fields:
+        for bound, outside in ((field["min"], -1), (field["max"], 1)):
+            SimulateIn.model_validate(_body(field["name"], bound))  # the bound itself is accepted
+            beyond = bound + outside * (1 if isinstance(bound, int) else 1e-9)
+            with pytest.raises(ValidationError):
+                SimulateIn.model_validate(_body(field["name"], beyond))
+        assert SimulateIn.model_validate(_body(field["name"], field["default"]))
+    custom = {"pathology": {"custom": [{"joint": "hip", "action": "flexor", "side": "left", "strength": 1.0}]
+                            * meta["max_custom"]}}
+    SimulateIn.model_validate(custom)
+    custom["pathology"]["custom"].append(custom["pathology"]["custom"][0])
+    with pytest.raises(ValidationError):
+        SimulateIn.model_validate(custom)
+
+
+def test_meta_is_in_the_openapi_description(client):
+    schema = client.get("/openapi.json").json()
+    assert "/api/meta" in schema["paths"] and "MetaOut" in schema["components"]["schemas"]
+    assert "summary" in schema["components"]["schemas"]["SimulateOut"]["properties"]
 
 
 def test_presets(client):

@@ -1,4 +1,4 @@
-"""Health, pathology presets and human reference datasets."""
+"""Health, the API's ranges and vocabularies, pathology presets and human reference datasets."""
 
 from __future__ import annotations
 
@@ -10,14 +10,75 @@ from starlette.concurrency import run_in_threadpool
 
 from pathogait import __version__
 from pathogait.analysis.request import AnalysisRequest
+from pathogait.analysis.sweep import TOLERANCE_PCT
 from pathogait.api.deps import CacheDep, PoolDep, SettingsDep
 from pathogait.api.errors import FieldHTTPException
-from pathogait.api.schemas.responses import ErrorOut, HealthOut, PresetOut, ReferenceOut, ReferenceSummaryOut
+from pathogait.api.schemas.requests import GaitIn, ModifierIn, PathologyIn, SimulateIn, SweepIn
+from pathogait.api.schemas.responses import (ErrorOut, HealthOut, MetaOut, PresetOut, ReferenceOut,
+                                             ReferenceSummaryOut)
 from pathogait.clinical.norms import HIP_OPTIONS, NORM_SIDES, list_norms, load_norms
-from pathogait.clinical.presets import PRESETS
+from pathogait.clinical.pathology import ACTIONS
+from pathogait.clinical.phases import HUMAN_TOE_OFF_PCT, PHASE_LONG_NAMES, RANCHO_PHASES
+from pathogait.clinical.presets import PAPER_SEVERITY_PCT, PRESETS
+from pathogait.control.constraints import StepLengthReading
+from pathogait.vocabulary import JOINTS, SIDES
 
 router = APIRouter(tags=["meta"])
 _DEFAULT = AnalysisRequest()
+
+#: The dashboard's label and input step of each numeric request field (ranges and defaults: the schemas).
+_INPUTS = {
+    "step_length": ("Step length SL", 0.01), "speed": ("Progression speed Vp", 0.05),
+    "clearance": ("Swing-tip clearance Hm", 0.005), "knee_bias": ("Stance-knee bias σ", 0.01),
+    "max_steps": ("Steps simulated at most", 1), "severity": ("Severity", 1),
+    "strength": ("strength kept", 0.05), "max_torque_nm": ("torque cap", 1),
+}
+_READINGS = {StepLengthReading.FOOT_SEPARATION: "foot separation (SL between the feet)",
+             StepLengthReading.PRINTED: "as printed (c1 = −4Hm/SL²)"}
+_HIP = {"flexion": "hip flexion", "thigh_inclination": "thigh inclination (adults)"}
+
+
+def _number(model, name: str) -> dict:
+    """A numeric field of a request model as its JSON schema states it (bounds of the non-null branch)."""
+    spec = model.model_json_schema()["properties"][name]
+    bounds = next((b for b in spec.get("anyOf", [spec]) if b.get("type") in ("number", "integer")), spec)
+    label, step = _INPUTS[name]
+    return {"name": name, "label": label, "unit": spec.get("unit", "1"), "min": bounds.get("minimum"),
+            "max": bounds.get("maximum"), "step": step, "default": spec.get("default"),
+            "description": spec["description"]}
+
+
+def _property(model, name: str, key: str):
+    return model.model_json_schema()["properties"][name][key]
+
+
+def _meta() -> dict:
+    gait = [_number(GaitIn, name) for name, field in GaitIn.model_fields.items() if field.annotation is float]
+    return {
+        "gait": gait,
+        "step_length_readings": [{"value": r.value, "label": _READINGS[r]} for r in StepLengthReading],
+        "default_step_length_reading": _property(GaitIn, "step_length_reading", "default"),
+        "max_steps": _number(SimulateIn, "max_steps"),
+        "severity": _number(PathologyIn, "severity"),
+        "paper_severity_pct": PAPER_SEVERITY_PCT,
+        "default_preset": _property(PathologyIn, "preset", "default"),
+        "sides": [{"value": side, "label": side.capitalize()} for side in SIDES],
+        "default_side": _property(PathologyIn, "side", "default"),
+        "joints": list(JOINTS), "actions": list(ACTIONS),
+        "modifier_kinds": [_number(ModifierIn, "strength"), _number(ModifierIn, "max_torque_nm")],
+        "max_custom": _property(PathologyIn, "custom", "maxItems"),
+        "max_sweep_severities": _property(SweepIn, "severities", "maxItems"),
+        "sweep_tolerance_pct": TOLERANCE_PCT,
+        "hip_options": [{"value": hip, "label": _HIP[hip]} for hip in HIP_OPTIONS],
+        "default_hip": _property(SimulateIn, "hip", "default"),
+        "default_reference": _property(SimulateIn, "reference", "default"),
+        "phases": [{"name": name, "long_name": PHASE_LONG_NAMES[name], "start_pct": a, "end_pct": b}
+                   for name, (a, b) in RANCHO_PHASES.items()],
+        "human_toe_off_pct": HUMAN_TOE_OFF_PCT,
+    }
+
+
+_META = _meta()
 
 
 @router.get("/health", response_model=HealthOut)
@@ -26,6 +87,12 @@ def health(pool: PoolDep, cache: CacheDep) -> dict:
     return {"status": "ok", "version": __version__, "workers": pool.size, "busy": pool.busy,
             "admitted": pool.admitted, "capacity": pool.size + pool.queue_size, "workers_replaced": pool.replaced,
             "cache_entries": len(cache), "cache_hits": cache.hits, "cache_misses": cache.misses}
+
+
+@router.get("/meta", response_model=MetaOut)
+def meta() -> dict:
+    """Every range, default, limit and vocabulary of the requests, and the Rancho phases: a client copies none."""
+    return _META
 
 
 @router.get("/presets", response_model=list[PresetOut])

@@ -91,6 +91,16 @@ class ReferenceOut(BaseModel):
     curves: dict[str, dict[str, CurveOut]] = Field(description="quantity → joint → curve")
 
 
+class SweepPointOut(BaseModel):
+    severity_pct: float
+    status: Literal[STATUSES]
+    message: str
+    walking: bool
+    sagittal_gps_deg: float | None
+    effort_abs_impulse_nms: dict[str, float] | None = Field(description="∫|τ| dt per joint and total (N m s)")
+    step_time_s: float | None
+
+
 class SimulateOut(BaseModel):
     """Main keys of a simulation (see README): more keys are present, as pathogait.analysis.analyse returns."""
 
@@ -105,16 +115,7 @@ class SimulateOut(BaseModel):
     comparison: dict[str, Any] | None = Field(description="against the reference and the model's normal gait")
     effort: dict[str, Any] | None
     steps: list[dict[str, Any]] = Field(description="per-step summaries")
-
-
-class SweepPointOut(BaseModel):
-    severity_pct: float
-    status: Literal[STATUSES]
-    message: str
-    walking: bool
-    sagittal_gps_deg: float | None
-    effort_abs_impulse_nms: dict[str, float] | None = Field(description="∫|τ| dt per joint and total (N m s)")
-    step_time_s: float | None
+    summary: SweepPointOut = Field(description="what a sweep reports of this analysis (analysis.sweep.summarise)")
 
 
 class ThresholdOut(BaseModel):
@@ -131,3 +132,51 @@ class SweepOut(BaseModel):
     side: str
     points: list[SweepPointOut]
     threshold: ThresholdOut
+
+
+class ChoiceOut(BaseModel):
+    value: str = Field(description="the value a request sends")
+    label: str = Field(description="how the dashboard names it")
+
+
+class NumberFieldOut(BaseModel):
+    name: str = Field(description="the request field")
+    label: str
+    unit: str
+    min: int | float | None = Field(description="smallest accepted value (None: unbounded)")
+    max: int | float | None = Field(description="largest accepted value (None: unbounded)")
+    step: int | float = Field(description="the dashboard's input step")
+    default: int | float | None = Field(description="the value an omitted field takes (None: no default)")
+    description: str
+
+
+class PhaseOut(BaseModel):
+    name: str
+    long_name: str
+    start_pct: float
+    end_pct: float
+
+
+class MetaOut(BaseModel):
+    """What a client needs to build valid requests: every range, default, limit and vocabulary of the API."""
+
+    gait: list[NumberFieldOut] = Field(description="POST /api/simulate's gait fields")
+    step_length_readings: list[ChoiceOut]
+    default_step_length_reading: str
+    max_steps: NumberFieldOut
+    severity: NumberFieldOut = Field(description="the bound of every preset (each has its own max_severity_pct)")
+    paper_severity_pct: float = Field(description="the severity of the paper's case (0 % is the normal gait)")
+    default_preset: str
+    sides: list[ChoiceOut] = Field(description="the physical legs")
+    default_side: str
+    joints: list[str]
+    actions: list[str] = Field(description="muscle actions of a custom modifier")
+    modifier_kinds: list[NumberFieldOut] = Field(description="what a custom modifier sets (give one or both)")
+    max_custom: int = Field(description="custom modifiers per request at most")
+    max_sweep_severities: int = Field(description="severities per POST /api/sweep at most")
+    sweep_tolerance_pct: float = Field(description="the sweep's bisection tolerance (%)")
+    hip_options: list[ChoiceOut]
+    default_hip: str
+    default_reference: str
+    phases: list[PhaseOut] = Field(description="Rancho Los Amigos phases, human standard (% of the cycle)")
+    human_toe_off_pct: float
