@@ -46,6 +46,7 @@ def test_a_simulation_past_the_limit_reports_timeout_and_is_not_cached(make_clie
         assert r.status_code == 200 and r.json()["status"] == "timeout" and time.monotonic() - began < 5
         assert "0.5 s limit" in r.json()["message"]
         assert r.json()["input"]["max_steps"] == 1 and r.json()["cycle"] is None
+        assert r.json()["summary"]["status"] == "timeout" and not r.json()["summary"]["walking"]
         again = c.post("/api/simulate?format=csv", json=slow)
         assert again.headers["x-pathogait-status"] == "timeout" and again.headers["x-pathogait-cache"] == "miss"
         health = c.get("/api/health").json()

@@ -8,6 +8,7 @@ import io
 import pytest
 
 from pathogait.analysis.request import AnalysisRequest
+from pathogait.analysis.sweep import summarise
 from pathogait.clinical.cycle import ANGLES, MOMENTS
 
 #: Cannot walk (a 0.5 m swing-tip parabola): it stops at the first step within milliseconds, a real simulation
@@ -34,6 +35,16 @@ def test_walk_returns_the_full_analysis(walk):
     assert body["spatiotemporal"]["step_time_s"] > 0 and body["phases"]["model"]
     assert body["comparison"]["reference"]["sagittal_gps"] > 0 and body["comparison"]["model_normal"] is not None
     assert set(body["effort"]) == {"right", "left"}
+
+
+def test_the_answer_carries_the_sweep_summary_of_itself(walk, client):
+    body = walk.json()
+    summary = body.pop("summary")
+    assert summary == summarise(body) and summary["walking"] and summary["severity_pct"] == 100
+    assert summary["sagittal_gps_deg"] == body["comparison"]["reference"]["sagittal_gps"]
+    fails = client.post("/api/simulate", json=FAILS).json()
+    assert fails["summary"]["status"] == fails["status"] and not fails["summary"]["walking"]
+    assert fails["summary"]["effort_abs_impulse_nms"] is None
 
 
 def test_the_input_is_echoed_in_canonical_form(walk):

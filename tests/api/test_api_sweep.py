@@ -30,9 +30,10 @@ def _stand_in(threshold):
     async def run(func, request, data_dir):
         assert func is jobs.simulate_json
         walking = request.severity_pct < threshold
-        return jobs.encode({"input": request.canonical(), "severity_pct": request.severity_pct,
-                            "status": "walking-converged" if walking else "fell", "message": "",
-                            "effort": None, "comparison": None, "spatiotemporal": None})
+        out = {"input": request.canonical(), "severity_pct": request.severity_pct,
+               "status": "walking-converged" if walking else "fell", "message": "",
+               "effort": None, "comparison": None, "spatiotemporal": None}
+        return jobs.encode({**out, "summary": sweep.summarise(out)})
     return run
 
 
@@ -44,10 +45,10 @@ def test_sweep_points_share_the_simulate_cache(make_client):
         hits = c.app.state.cache.hits
         out = c.post("/api/sweep", json={**common, "preset": "myelodysplasia", "severities": [50, 100]}).json()
         assert c.app.state.cache.hits == hits + 1  # the 50 % point came from the cache
-        assert out["points"][0] == sweep.summarise(alone.json())
+        assert out["points"][0] == sweep.summarise(alone.json()) == alone.json()["summary"]
         later = c.post("/api/simulate", json={**common, "pathology": {"preset": "myelodysplasia", "severity": 100}})
         assert later.headers["x-pathogait-cache"] == "hit"
-        assert out["points"][1] == sweep.summarise(later.json())
+        assert out["points"][1] == sweep.summarise(later.json()) == later.json()["summary"]
 
 
 def test_the_threshold_is_bisected_through_the_pool(client, monkeypatch):

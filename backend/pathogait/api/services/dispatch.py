@@ -33,10 +33,11 @@ async def check_reference(request: AnalysisRequest, data_dir) -> None:
 
 def timeout_result(request: AnalysisRequest, exc: CallTimeout) -> dict:
     """What a simulation stopped by the wall-clock limit reports (the analysis' keys, nothing simulated)."""
-    return {"status": TIMEOUT, "message": f"{exc}: the server stopped it (PATHOGAIT_SIM_TIMEOUT_S)",
-            "input": request.canonical(), "preset": request.preset, "severity_pct": request.severity_pct,
-            "cycle": None, "cycle_note": None, "phases": None, "spatiotemporal": None, "effort": None,
-            "comparison": None, "stick_figure": None, "steps": []}
+    out = {"status": TIMEOUT, "message": f"{exc}: the server stopped it (PATHOGAIT_SIM_TIMEOUT_S)",
+           "input": request.canonical(), "preset": request.preset, "severity_pct": request.severity_pct,
+           "cycle": None, "cycle_note": None, "phases": None, "spatiotemporal": None, "effort": None,
+           "comparison": None, "stick_figure": None, "steps": []}
+    return {**out, "summary": sweep.summarise(out)}
 
 
 async def analysis(pool: WorkerPool, request: AnalysisRequest, data_dir) -> tuple[bytes, bool]:
@@ -53,11 +54,11 @@ async def _analysis_body(pool: WorkerPool, request: AnalysisRequest, data_dir) -
 
 
 async def _point(pool: WorkerPool, cache: ResultCache, request: AnalysisRequest, data_dir) -> dict:
-    """One sweep point: the summary of the request's analysis, from (and into) the /api/simulate cache."""
+    """One sweep point: the ``summary`` of the request's analysis, from (and into) the /api/simulate cache."""
     (body, _), _ = await cache.get_or_compute(cache_key("simulate", request.canonical()),
                                               lambda: _analysis_body(pool, request, data_dir),
                                               keep=lambda value: value[1])
-    return sweep.summarise(json.loads(body))
+    return json.loads(body)["summary"]
 
 
 async def severity_sweep(pool: WorkerPool, cache: ResultCache, base: AnalysisRequest, severities: list[float],

@@ -6,6 +6,7 @@ import json
 
 from pathogait.analysis.analyse import analyse
 from pathogait.analysis.request import AnalysisRequest
+from pathogait.analysis.sweep import summarise
 
 
 def encode(data) -> bytes:
@@ -14,5 +15,6 @@ def encode(data) -> bytes:
 
 
 def simulate_json(request: AnalysisRequest, data_dir) -> bytes:
-    """The analysis of ``request`` as a response body, encoded in the worker."""
-    return encode(analyse(request, data_dir))
+    """The analysis of ``request`` and its ``summary`` (a sweep point's) as a response body, encoded in the worker."""
+    out = analyse(request, data_dir)
+    return encode({**out, "summary": summarise(out)})
