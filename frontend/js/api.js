@@ -78,6 +78,7 @@ export async function postCSV(path, body, signal) {
 
 export const api = {
   health: (signal) => getJSON("/api/health", signal),
+  meta: (signal) => getJSON("/api/meta", signal),
   presets: (signal) => getJSON("/api/presets", signal),
   references: (signal) => getJSON("/api/references", signal),
   simulate: (body, signal) => postJSON("/api/simulate", body, signal),

@@ -1,8 +1,10 @@
-// The control panel: presets and references from the API, the form read into and written from the state.
+// The control panel: ranges and options from GET /api/meta, presets and references from the API, the form
+// read into and written from the state.
 
 import { CustomEditor } from "./custom-editor.js";
 import { $, el, fill } from "./dom.js";
-import { DEFAULTS, GAIT_FIELDS } from "./state.js";
+import { bounds, meta } from "./meta.js";
+import { PHASE_TIMINGS, defaults, gaitFields } from "./state.js";
 
 const CONDITION = { very_slow: "very slow", slow: "slow", free: "free speed", fast: "fast", very_fast: "very fast" };
 
@@ -15,21 +17,34 @@ export class Controls {
     this.presets = new Map();
     this.references = new Map();
     this.custom = new CustomEditor(() => onChange("simulate", { immediate: true }));
-    this.buildGaitInputs();
+    this.buildInputs();
     this.bind();
   }
 
-  buildGaitInputs() {
-    fill($("gait-inputs"), GAIT_FIELDS.map(([key, , label, unit, min, max, step]) => el("div", { class: "field" },
-      el("label", { for: `gait-${key}` }, `${label} (${unit})`),
-      el("input", { id: `gait-${key}`, type: "number", min, max, step, required: true, "data-gait": key }))));
+  /** The inputs whose ranges, steps and options are the API's. */
+  buildInputs() {
+    fill($("gait-inputs"), gaitFields().map((f) => el("div", { class: "field" },
+      el("label", { for: `gait-${f.name}` }, `${f.label} (${f.unit})`),
+      el("input", { id: `gait-${f.name}`, type: "number", ...bounds(f), required: true, "data-gait": f.name,
+        title: f.description }))));
+    for (const [name, value] of Object.entries(bounds(meta.max_steps))) $("max-steps").setAttribute(name, value);
+    $("max-steps").labels[0].textContent = meta.max_steps.label;
+    for (const [name, value] of Object.entries(bounds(meta.severity))) $("severity").setAttribute(name, value);
+    const paper = meta.paper_severity_pct;
+    fill($("severity-ticks"), [meta.severity.min, paper / 2, paper].map((value) => el("option", { value })));
+    const options = (id, choices) => fill($(id), choices.map((c) => el("option", { value: c.value }, c.label)));
+    options("side", meta.sides);
+    options("hip", meta.hip_options);
+    options("reading", meta.step_length_readings);
+    const timing = { standard: `human timing (toe-off ${meta.human_toe_off_pct} %)`, model: "the model's own timing" };
+    options("phases", PHASE_TIMINGS.map((value) => ({ value, label: timing[value] })));
   }
 
   bind() {
     const simulate = (immediate) => () => this.valid() && this.onChange("simulate", { immediate });
     $("preset").addEventListener("change", () => {
       const preset = this.presets.get($("preset").value);
-      if (preset) $("severity").value = String(Math.min(preset.default_severity_pct ?? 100, preset.max_severity_pct));
+      if (preset) $("severity").value = String(Math.min(preset.default_severity_pct ?? meta.severity.default, preset.max_severity_pct));
       this.describePreset();
       simulate(true)();
     });
@@ -72,11 +87,12 @@ export class Controls {
     const preset = this.presets.get($("preset").value);
     const value = Number($("severity").value);
     $("severity-out").textContent = `${value} %`;
-    $("severity").setAttribute("aria-valuetext", `${value} percent${value === 100 ? ", the paper's case" : ""}`);
+    const paper = meta.paper_severity_pct;
+    $("severity").setAttribute("aria-valuetext", `${value} percent${value === paper ? ", the paper's case" : ""}`);
     const normal = !preset || preset.name === "normal";
     $("severity").disabled = normal;
     $("severity-note").textContent = normal ? "No severity for the normal gait."
-      : `0 % = normal, 100 % = the paper's case, up to ${Math.floor(preset.max_severity_pct)} % (total loss).`;
+      : `${meta.severity.min} % = normal, ${paper} % = the paper's case, up to ${Math.floor(preset.max_severity_pct)} % (total loss).`;
   }
 
   describePreset() {
@@ -84,7 +100,7 @@ export class Controls {
     if (!preset) return;
     $("severity").max = String(Math.floor(preset.max_severity_pct));
     $("preset-description").textContent = preset.description;
-    $("preset-paper").textContent = `Ephanov & Hurmuzlu (2001) ${preset.paper_section}. At 100 %: ${preset.parameters}.`;
+    $("preset-paper").textContent = `Ephanov & Hurmuzlu (2001) ${preset.paper_section}. At ${meta.paper_severity_pct} %: ${preset.parameters}.`;
     const oneSided = preset.affected_side === "one";
     $("side-label").textContent = oneSided ? "Affected side" : "Leg shown";
     $("side-note").textContent = oneSided ? "The weak leg; its gait cycle is plotted."
@@ -142,6 +158,6 @@ export class Controls {
     $("max-steps").value = String(state.maxSteps);
     this.custom.set(state.custom);
     this.showSeverity();
-    if (state.custom.length || JSON.stringify(state.gait) !== JSON.stringify(DEFAULTS.gait)) $("advanced").open = true;
+    if (state.custom.length || JSON.stringify(state.gait) !== JSON.stringify(defaults().gait)) $("advanced").open = true;
   }
 }

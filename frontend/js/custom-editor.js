@@ -1,17 +1,27 @@
 // The editor of custom muscle modifiers: one row per (joint, action, side) weakness or saturation.
+// Vocabularies, value ranges and the number of rows are those of GET /api/meta.
 
 import { $, el, fill } from "./dom.js";
-import { ACTIONS, JOINTS, SIDES } from "./state.js";
-
-const KINDS = { strength: "strength kept (0–1)", max_torque_nm: "torque cap (N·m)" };
-const MAX_ROWS = 12;
+import { bounds, meta } from "./meta.js";
 
 function select(name, options, value, label) {
   return el("select", { "data-field": name, "aria-label": label },
-    Object.entries(options).map(([v, text]) => el("option", { value: v, selected: v === value }, text)));
+    options.map(([v, text]) => el("option", { value: v, selected: v === value }, text)));
 }
 
-const asOptions = (list) => Object.fromEntries(list.map((v) => [v, v]));
+const kindOf = (name) => meta.modifier_kinds.find((k) => k.name === name);
+
+/** "strength kept (0–1)", "torque cap (N m)": the label and the range or unit. */
+function kindLabel(kind) {
+  const range = kind.min !== null && kind.max !== null ? `${kind.min}–${kind.max}` : kind.unit;
+  return `${kind.label} (${range})`;
+}
+
+/** Set a value input's bounds and step to those of the modifier kind. */
+function setBounds(input, kind) {
+  for (const name of ["min", "max"]) input.removeAttribute(name);
+  for (const [name, v] of Object.entries(bounds(kind))) input.setAttribute(name, String(v));
+}
 
 export class CustomEditor {
   /** @param {(rows) => void} onChange  called with the valid modifiers after an edit */
@@ -19,7 +29,10 @@ export class CustomEditor {
     this.list = $("custom-list");
     this.onChange = onChange;
     $("custom-add").addEventListener("click", () => {
-      this.set([...this.get(), { joint: "hip", action: "extensor", side: "right", kind: "strength", value: 0.5 }]);
+      const kind = meta.modifier_kinds[0];
+      const value = kind.max === null ? kind.min : (kind.min + kind.max) / 2;
+      this.set([...this.get(), { joint: meta.joints[0], action: meta.actions[0], side: meta.default_side,
+        kind: kind.name, value }]);
       this.list.lastElementChild?.querySelector("select")?.focus();
       this.onChange(this.get());
     });
@@ -27,25 +40,20 @@ export class CustomEditor {
 
   row(m, index) {
     const n = index + 1;
-    const value = el("input", {
-      type: "number", "data-field": "value", value: String(m.value), min: "0",
-      max: m.kind === "strength" ? "1" : "1000", step: m.kind === "strength" ? "0.05" : "1",
-      "aria-label": `Modifier ${n} value`, required: true,
-    });
+    const value = el("input", { type: "number", "data-field": "value", value: String(m.value),
+      "aria-label": `Modifier ${n} value`, required: true });
+    setBounds(value, kindOf(m.kind));
     const remove = el("button", { type: "button", class: "small", "aria-label": `Remove modifier ${n}`,
       onclick: () => { this.set(this.get().filter((_, i) => i !== index)); this.onChange(this.get()); } }, "✕");
+    const pairs = (list) => list.map((v) => [v, v]);
     const row = el("div", { class: "custom-row", role: "group", "aria-label": `Modifier ${n}` },
-      select("joint", asOptions(JOINTS), m.joint, `Modifier ${n} joint`),
-      select("action", asOptions(ACTIONS), m.action, `Modifier ${n} muscle action`),
-      select("side", asOptions(SIDES), m.side, `Modifier ${n} side`),
-      select("kind", KINDS, m.kind, `Modifier ${n} kind`),
+      select("joint", pairs(meta.joints), m.joint, `Modifier ${n} joint`),
+      select("action", pairs(meta.actions), m.action, `Modifier ${n} muscle action`),
+      select("side", meta.sides.map((s) => [s.value, s.value]), m.side, `Modifier ${n} side`),
+      select("kind", meta.modifier_kinds.map((k) => [k.name, kindLabel(k)]), m.kind, `Modifier ${n} kind`),
       value, remove);
     row.addEventListener("change", (event) => {
-      if (event.target.dataset.field === "kind") {
-        const strength = event.target.value === "strength";
-        value.max = strength ? "1" : "1000";
-        value.step = strength ? "0.05" : "1";
-      }
+      if (event.target.dataset.field === "kind") setBounds(value, kindOf(event.target.value));
       if (this.valid()) this.onChange(this.get());
     });
     return row;
@@ -69,8 +77,8 @@ export class CustomEditor {
   }
 
   set(modifiers) {
-    fill(this.list, modifiers.slice(0, MAX_ROWS).map((m, i) => this.row(m, i)));
-    $("custom-add").disabled = modifiers.length >= MAX_ROWS;
+    fill(this.list, modifiers.slice(0, meta.max_custom).map((m, i) => this.row(m, i)));
+    $("custom-add").disabled = modifiers.length >= meta.max_custom;
     $("custom-count").textContent = modifiers.length ? ` (${modifiers.length})` : "";
   }
 }

@@ -1,17 +1,17 @@
 // Joint × Rancho-phase heat map of the mean deviation of the model's angles from the human mean.
 
+import { meta } from "./meta.js";
 import { DIVERGING, plotFontSize } from "./palette.js";
-import { PHASE_NAMES } from "./phases.js";
 import { draw, noteAnnotation } from "./plot-base.js";
 
-const JOINTS = ["hip", "knee", "ankle"];
-const PHASES = Object.keys(PHASE_NAMES);
+const phaseNames = () => meta.phases.map((p) => p.name);
+
 const UNITS = { deg: ["mean_deviation", "°"], sd: ["mean_deviation_sd", " SD"] };
 
 /** z (joints × phases) of a comparison in the chosen unit. */
 export function deviationMatrix(comparison, unit) {
   const [key] = UNITS[unit] || UNITS.deg;
-  return JOINTS.map((joint) => PHASES.map((phase) => {
+  return meta.joints.map((joint) => phaseNames().map((phase) => {
     const value = comparison?.joints?.[joint]?.phases?.[phase]?.[key];
     return value === undefined ? null : value;
   }));
@@ -20,10 +20,11 @@ export function deviationMatrix(comparison, unit) {
 export function renderHeatmap(node, comparison, unit) {
   const [, suffix] = UNITS[unit] || UNITS.deg;
   const size = plotFontSize();
+  const phases = phaseNames();
   const layout = {
     margin: { l: 64, r: 20, t: 16, b: 40 },
     font: { family: "system-ui, sans-serif", size },
-    xaxis: { side: "bottom", tickvals: PHASES, ticktext: PHASES, fixedrange: true },
+    xaxis: { side: "bottom", tickvals: phases, ticktext: phases, fixedrange: true },
     yaxis: { autorange: "reversed", fixedrange: true },
     paper_bgcolor: "#FFFFFF",
     annotations: [],
@@ -38,11 +39,11 @@ export function renderHeatmap(node, comparison, unit) {
   const limit = Math.max(1e-9, ...z.flat().filter((v) => v !== null).map(Math.abs));
   const text = z.map((row) => row.map((v) => (v === null ? "" : `${v > 0 ? "+" : ""}${v.toFixed(1)}`)));
   const trace = {
-    type: "heatmap", x: PHASES, y: JOINTS.map((j) => j[0].toUpperCase() + j.slice(1)), z, text,
+    type: "heatmap", x: phases, y: meta.joints.map((j) => j[0].toUpperCase() + j.slice(1)), z, text,
     texttemplate: "%{text}", textfont: { size: size - 1 }, zmin: -limit, zmax: limit, zmid: 0,
     colorscale: DIVERGING, xgap: 2, ygap: 2, meta: "deviation",
     colorbar: { title: { text: unit === "sd" ? "SD" : "°" }, thickness: 12 },
-    customdata: JOINTS.map(() => PHASES.map((p) => PHASE_NAMES[p])),
+    customdata: meta.joints.map(() => meta.phases.map((p) => p.long_name)),
     hovertemplate: `%{y}, %{customdata}: %{z:+.1f}${suffix} vs human mean<extra></extra>`,
   };
   return draw(node, [trace], layout);

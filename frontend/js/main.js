@@ -1,5 +1,5 @@
-// Bootstrap: load presets and references, restore the state from the URL, wire the controls to the
-// simulation runner and the views.
+// Bootstrap: load what the API accepts (GET /api/meta), presets and references, restore the state from the
+// URL, wire the controls to the simulation runner and the views.
 
 import { api } from "./api.js";
 import { Controls } from "./controls.js";
@@ -8,6 +8,7 @@ import { $ } from "./dom.js";
 import { downloadCSV, downloadJSON, downloadPNG } from "./downloads.js";
 import { resizeAll } from "./plot-base.js";
 import { LatestRunner } from "./latest.js";
+import { meta, setMeta } from "./meta.js";
 import { referenceCurves } from "./reference.js";
 import { fromSearch, normalBody, simulateBody, toSearch } from "./state.js";
 import { renderError } from "./status.js";
@@ -16,7 +17,7 @@ import { SweepView } from "./sweep-view.js";
 import { renderEmpty, renderResult, traceLabels } from "./view.js";
 
 const page = {
-  state: fromSearch(location.search),
+  state: null, // from the URL once GET /api/meta has answered
   result: null,
   presets: new Map(),
   normals: new Map(), // normalBody JSON → cycle legs of the model's normal gait
@@ -121,7 +122,7 @@ function markField(field) {
 /** An input changed: "simulate" (a new request), "view" (redraw the result shown) or "url" (state only). */
 function onControlChange(what, { immediate }) {
   page.state = { ...controls.read(page.state), sweep: sweep.inputs() };
-  sweep.setMax(page.presets.get(page.state.preset)?.max_severity_pct ?? 100);
+  sweep.setMax(maxSeverity(page.state));
   syncURL();
   if (what === "simulate") runner.schedule(page.state, { immediate });
   else if (what === "view" && page.result) redraw();
@@ -172,8 +173,24 @@ function applyProjector() {
   $("projector").setAttribute("aria-pressed", String(page.state.projector));
 }
 
+/** The largest severity of the state's preset. */
+const maxSeverity = (state) => page.presets.get(state.preset)?.max_severity_pct ?? meta.severity.max;
+
 async function boot() {
   buildPlotCards(bindButtons());
+  let presets;
+  let references;
+  let health;
+  try {
+    let accepted;
+    [accepted, presets, references, health] = await Promise.all([api.meta(), api.presets(), api.references(),
+      api.health()]);
+    setMeta(accepted);
+  } catch (error) {
+    renderError($("status"), error);
+    return;
+  }
+  page.state = fromSearch(location.search);
   controls = new Controls(onControlChange);
   stick = new StickFigure();
   sweep = new SweepView({
@@ -187,21 +204,11 @@ async function boot() {
     onInputs: () => onControlChange("url", { immediate: true }),
   });
   applyProjector();
-  let presets;
-  let references;
-  let health;
-  try {
-    [presets, references, health] = await Promise.all([api.presets(), api.references(), api.health()]);
-  } catch (error) {
-    renderError($("status"), error);
-    return;
-  }
   for (const p of presets) page.presets.set(p.name, p);
   controls.setOptions(presets, references);
   controls.write(page.state);
   page.state = { ...controls.read(page.state), sweep: page.state.sweep };
-  const maxSeverity = page.presets.get(page.state.preset)?.max_severity_pct ?? 100;
-  sweep.setInputs(page.state.sweep, maxSeverity);
+  sweep.setInputs(page.state.sweep, maxSeverity(page.state));
   sweep.ran = page.state.sweep.run;
   sweep.concurrency = Math.max(1, Math.min(4, health.workers || 2));
   await sweep.draw();

@@ -1,30 +1,16 @@
 // Rancho Los Amigos phases: shaded spans, labels and the stance/swing boundaries drawn on every cycle plot.
 
+import { meta, phaseLongName } from "./meta.js";
 import { STYLE, plotFontSize } from "./palette.js";
 
-export const PHASE_NAMES = {
-  IC: "initial contact",
-  LR: "loading response",
-  MSt: "mid stance",
-  TSt: "terminal stance",
-  PSw: "pre-swing",
-  ISw: "initial swing",
-  MSw: "mid swing",
-  TSw: "terminal swing",
-};
-
-/** The human standard (Perry) phases, used before any result has arrived. */
-export const STANDARD_PHASES = [
-  ["IC", 0, 2], ["LR", 2, 12], ["MSt", 12, 31], ["TSt", 31, 50],
-  ["PSw", 50, 62], ["ISw", 62, 75], ["MSw", 75, 87], ["TSw", 87, 100],
-].map(([name, start_pct, end_pct]) => ({ name, start_pct, end_pct }));
-export const HUMAN_TOE_OFF_PCT = 62;
+/** The human standard phases (GET /api/meta), drawn before any result has arrived. */
+const standardPhases = () => meta.phases;
 
 /** The phase list to draw: the human standard, or the model's own timing when asked and available. */
 export function phaseList(result, timing) {
   const phases = result?.phases;
-  if (!phases) return STANDARD_PHASES;
-  return (timing === "model" ? phases.model : phases.standard) || STANDARD_PHASES;
+  if (!phases) return standardPhases();
+  return (timing === "model" ? phases.model : phases.standard) || standardPhases();
 }
 
 /** The phase containing `percent`. */
@@ -41,7 +27,7 @@ function vline(x, style) {
 
 /**
  * Shapes and annotations of one cycle plot: alternate phases shaded, a label over each phase, and the
- * toe-off (stance/swing boundary) of the reference (~62 %), of the model's normal gait and of the
+ * toe-off (stance/swing boundary) of the reference (human standard), of the model's normal gait and of the
  * pathological gait.
  */
 export function phaseDecorations(phases, toeOffs) {
@@ -55,11 +41,11 @@ export function phaseDecorations(phases, toeOffs) {
     return {
       xref: "x", yref: "paper", x: narrow ? p.start_pct : (p.start_pct + p.end_pct) / 2, y: 1,
       xanchor: narrow ? "right" : "center", yanchor: "bottom", showarrow: false, text: p.name,
-      font: { size: plotFontSize() - 2, color: "#333333" }, hovertext: PHASE_NAMES[p.name] || p.name, name: "phase-label",
+      font: { size: plotFontSize() - 2, color: "#333333" }, hovertext: phaseLongName(p.name), name: "phase-label",
     };
   });
   const boundaries = [
-    { x: toeOffs.human ?? HUMAN_TOE_OFF_PCT, style: STYLE.humanToeOff, label: "TO human" },
+    { x: toeOffs.human ?? meta.human_toe_off_pct, style: STYLE.humanToeOff, label: "TO human" },
     { x: toeOffs.normal, style: { ...STYLE.normal, width: 1.5 }, label: "TO model" },
     { x: toeOffs.pathological, style: { ...STYLE.pathological, width: 1.5, dash: "dashdot" }, label: "TO patho" },
   ].filter((b) => Number.isFinite(b.x));

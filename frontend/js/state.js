@@ -1,41 +1,40 @@
 // The page state (every input), its URL form and the API request it stands for.
-// The URL holds all of it, so a copied link reproduces the exact view.
+// The URL holds all of it, so a copied link reproduces the exact view. Ranges, defaults and vocabularies
+// come from GET /api/meta (meta.js); only the page's own inputs (phase timing, heat-map unit, sweep) are here.
 
-export const GAIT_FIELDS = [
-  // [state key, URL key, label, unit, min, max, step, default]
-  ["step_length", "sl", "Step length SL", "m", 0.1, 1.6, 0.01, 0.8],
-  ["speed", "vp", "Progression speed Vp", "m/s", 0.2, 3.0, 0.05, 1.4],
-  ["clearance", "hm", "Swing-tip clearance Hm", "m", 0.0, 1.0, 0.005, 0.05],
-  ["knee_bias", "sigma", "Stance-knee bias σ", "rad", -0.5, 1.0, 0.01, 0.2],
-];
-export const READINGS = ["foot_separation", "printed"];
-export const SIDES = ["right", "left"];
-export const JOINTS = ["hip", "knee", "ankle"];
-export const ACTIONS = ["extensor", "flexor"];
-export const MOD_KINDS = ["strength", "max_torque_nm"];
+import { meta, values } from "./meta.js";
+
+/** Short URL keys of the gait fields (a field without one is spelled out). */
+const URL_KEYS = { step_length: "sl", speed: "vp", clearance: "hm", knee_bias: "sigma" };
 export const PHASE_TIMINGS = ["standard", "model"];
-export const HIP_OPTIONS = ["flexion", "thigh_inclination"];
 export const HEAT_UNITS = ["deg", "sd"];
 
-export const DEFAULTS = Object.freeze({
-  preset: "normal",
-  severity: 100,
-  side: "right",
-  reference: "fukuchi2018-adults",
-  hip: "flexion",
-  phases: "standard",
-  otherLeg: false,
-  gait: Object.freeze(Object.fromEntries(GAIT_FIELDS.map((f) => [f[0], f[7]]).concat([
-    ["step_length_reading", "foot_separation"]]))),
-  maxSteps: 40,
-  custom: Object.freeze([]),
-  heatUnit: "deg",
-  sweep: Object.freeze({ from: 0, to: 100, step: 10, run: false }),
-  projector: false,
-});
+/** The gait fields of GET /api/meta with their URL keys. */
+export function gaitFields() {
+  return meta.gait.map((f) => ({ ...f, urlKey: URL_KEYS[f.name] || f.name }));
+}
 
-const MAX_STEPS = [2, 200];
-const MAX_CUSTOM = 12;
+/** The state of an empty query string: the API's defaults and the page's own. */
+export function defaults() {
+  return {
+    preset: meta.default_preset,
+    severity: meta.severity.default,
+    side: meta.default_side,
+    reference: meta.default_reference,
+    hip: meta.default_hip,
+    phases: PHASE_TIMINGS[0],
+    otherLeg: false,
+    gait: { ...Object.fromEntries(meta.gait.map((f) => [f.name, f.default])),
+      step_length_reading: meta.default_step_length_reading },
+    maxSteps: meta.max_steps.default,
+    custom: [],
+    heatUnit: HEAT_UNITS[0],
+    sweep: { from: meta.severity.min, to: meta.paper_severity_pct, step: 10, run: false },
+    projector: false,
+  };
+}
+
+const within = (field) => [field.min ?? -Infinity, field.max ?? Infinity];
 
 function number(text, lo, hi, fallback) {
   const value = Number(text);
@@ -49,13 +48,14 @@ function oneOf(text, allowed, fallback) {
 /** A custom modifier from its URL form "joint_action_side_kind_value", or null if malformed. */
 export function parseModifier(text) {
   const parts = String(text).split("_");
-  const kind = parts.slice(3, parts.length - 1).join("_");
+  const kindName = parts.slice(3, parts.length - 1).join("_");
   const value = Number(parts[parts.length - 1]);
   const [joint, action, side] = parts;
-  if (!JOINTS.includes(joint) || !ACTIONS.includes(action) || !SIDES.includes(side)) return null;
-  if (!MOD_KINDS.includes(kind) || !Number.isFinite(value) || value < 0) return null;
-  if (kind === "strength" && value > 1) return null;
-  return { joint, action, side, kind, value };
+  if (!meta.joints.includes(joint) || !meta.actions.includes(action) || !values(meta.sides).includes(side)) return null;
+  const kind = meta.modifier_kinds.find((k) => k.name === kindName);
+  const [lo, hi] = kind ? within(kind) : [];
+  if (!kind || !Number.isFinite(value) || value < lo || value > hi) return null;
+  return { joint, action, side, kind: kindName, value };
 }
 
 export function formatModifier(m) {
@@ -65,25 +65,27 @@ export function formatModifier(m) {
 /** The state a query string describes; anything missing or invalid takes its default. */
 export function fromSearch(search) {
   const q = new URLSearchParams(search);
-  const gait = { ...DEFAULTS.gait };
-  for (const [key, urlKey, , , lo, hi] of GAIT_FIELDS) gait[key] = number(q.get(urlKey), lo, hi, gait[key]);
-  gait.step_length_reading = oneOf(q.get("reading"), READINGS, gait.step_length_reading);
+  const base = defaults();
+  const gait = { ...base.gait };
+  for (const f of gaitFields()) gait[f.name] = number(q.get(f.urlKey), ...within(f), gait[f.name]);
+  gait.step_length_reading = oneOf(q.get("reading"), values(meta.step_length_readings), gait.step_length_reading);
+  const severity = within(meta.severity);
   return {
-    preset: q.get("preset") || DEFAULTS.preset,
-    severity: number(q.get("severity"), 0, 1000, DEFAULTS.severity),
-    side: oneOf(q.get("side"), SIDES, DEFAULTS.side),
-    reference: q.get("ref") || DEFAULTS.reference,
-    hip: oneOf(q.get("hip"), HIP_OPTIONS, DEFAULTS.hip),
-    phases: oneOf(q.get("phases"), PHASE_TIMINGS, DEFAULTS.phases),
+    preset: q.get("preset") || base.preset,
+    severity: number(q.get("severity"), ...severity, base.severity),
+    side: oneOf(q.get("side"), values(meta.sides), base.side),
+    reference: q.get("ref") || base.reference,
+    hip: oneOf(q.get("hip"), values(meta.hip_options), base.hip),
+    phases: oneOf(q.get("phases"), PHASE_TIMINGS, base.phases),
     otherLeg: q.get("other") === "1",
     gait,
-    maxSteps: Math.round(number(q.get("steps"), ...MAX_STEPS, DEFAULTS.maxSteps)),
-    custom: q.getAll("mod").map(parseModifier).filter(Boolean).slice(0, MAX_CUSTOM),
-    heatUnit: oneOf(q.get("heat"), HEAT_UNITS, DEFAULTS.heatUnit),
+    maxSteps: Math.round(number(q.get("steps"), ...within(meta.max_steps), base.maxSteps)),
+    custom: q.getAll("mod").map(parseModifier).filter(Boolean).slice(0, meta.max_custom),
+    heatUnit: oneOf(q.get("heat"), HEAT_UNITS, base.heatUnit),
     sweep: {
-      from: number(q.get("sw_from"), 0, 1000, DEFAULTS.sweep.from),
-      to: number(q.get("sw_to"), 0, 1000, DEFAULTS.sweep.to),
-      step: number(q.get("sw_step"), 0.1, 1000, DEFAULTS.sweep.step),
+      from: number(q.get("sw_from"), ...severity, base.sweep.from),
+      to: number(q.get("sw_to"), ...severity, base.sweep.to),
+      step: number(q.get("sw_step"), 0.1, severity[1], base.sweep.step),
       run: q.get("sweep") === "1",
     },
     projector: q.get("big") === "1",
@@ -100,7 +102,7 @@ export function toSearch(state) {
   q.set("hip", state.hip);
   q.set("phases", state.phases);
   if (state.otherLeg) q.set("other", "1");
-  for (const [key, urlKey] of GAIT_FIELDS) q.set(urlKey, String(state.gait[key]));
+  for (const f of gaitFields()) q.set(f.urlKey, String(state.gait[f.name]));
   q.set("reading", state.gait.step_length_reading);
   q.set("steps", String(state.maxSteps));
   for (const m of state.custom) q.append("mod", formatModifier(m));

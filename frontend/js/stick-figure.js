@@ -1,8 +1,9 @@
 // Stick-figure animation of the biped over the simulated cycle: play/pause, scrub, the phase named.
 
 import { $ } from "./dom.js";
+import { phaseLongName } from "./meta.js";
 import { LEG_COLOUR } from "./palette.js";
-import { PHASE_NAMES, phaseAt } from "./phases.js";
+import { phaseAt } from "./phases.js";
 
 const SVG = "http://www.w3.org/2000/svg";
 
@@ -85,10 +86,10 @@ export class StickFigure {
     });
     const phase = phaseAt(phases, this.percent);
     this.scrub.value = String(Math.round(this.percent));
-    this.scrub.setAttribute("aria-valuetext", `${Math.round(this.percent)} % — ${PHASE_NAMES[phase.name]}`);
+    this.scrub.setAttribute("aria-valuetext", `${Math.round(this.percent)} % — ${phaseLongName(phase.name)}`);
     this.caption.dataset.phase = phase.name;
     this.caption.textContent = `${Math.round(this.percent)} % of the cycle — ${phase.name} `
-      + `(${PHASE_NAMES[phase.name]}); ${stanceSide} leg in stance`;
+      + `(${phaseLongName(phase.name)}); ${stanceSide} leg in stance`;
   }
 
   play() {

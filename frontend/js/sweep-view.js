@@ -1,7 +1,8 @@
-// The severity-sweep section: its inputs, run/cancel/bisect buttons, progress and result text.
+// The severity-sweep section: its inputs, run/cancel buttons, progress and result text.
 
 import { $, fmt } from "./dom.js";
-import { bisect, bracket, runPoints, severityList } from "./sweep-run.js";
+import { meta } from "./meta.js";
+import { runPoints, severityList, threshold } from "./sweep-run.js";
 import { renderSweepPlots } from "./sweep-plots.js";
 
 export class SweepView {
@@ -19,7 +20,6 @@ export class SweepView {
     this.ran = false;
     $("sweep-run").addEventListener("click", () => this.run());
     $("sweep-cancel").addEventListener("click", () => this.cancel());
-    $("sweep-bisect").addEventListener("click", () => this.refine());
     for (const id of ["sweep-from", "sweep-to", "sweep-step"]) $(id).addEventListener("change", () => onInputs());
   }
 
@@ -36,10 +36,13 @@ export class SweepView {
     this.setMax(maxSeverity);
   }
 
-  /** The preset's largest severity bounds the inputs. */
+  /** The API's smallest and the preset's largest severity bound the inputs. */
   setMax(maxSeverity) {
     this.maxSeverity = maxSeverity;
-    for (const id of ["sweep-from", "sweep-to"]) $(id).max = String(Math.floor(maxSeverity));
+    for (const id of ["sweep-from", "sweep-to"]) {
+      $(id).min = String(meta.severity.min);
+      $(id).max = String(Math.floor(maxSeverity));
+    }
   }
 
   severities() {
@@ -51,7 +54,6 @@ export class SweepView {
     const section = $("sweep");
     section.dataset.state = busy ? "running" : this.points.length ? "done" : "idle";
     $("sweep-run").disabled = busy;
-    $("sweep-bisect").disabled = busy || !this.points.length;
     $("sweep-cancel").hidden = !busy;
     $("sweep-progress-text").textContent = text;
   }
@@ -65,7 +67,7 @@ export class SweepView {
 
   /** Redraw the plots and the threshold sentence; resolves when the plots are drawn. */
   draw() {
-    const max = this.maxSeverity ?? 100;
+    const max = this.maxSeverity ?? meta.paper_severity_pct;
     const drawn = renderSweepPlots($("plot-sweep-gps"), $("plot-sweep-effort"), this.points, this.threshold, max);
     const t = this.threshold;
     let text = "";
@@ -73,7 +75,7 @@ export class SweepView {
       const up = t.walkable_up_to_pct === null ? "does not walk even at the lowest severity"
         : `walks up to ${fmt(t.walkable_up_to_pct, 0)} %`;
       const fails = t.fails_at_pct === null ? "walks at every severity tried" : `first fails at ${fmt(t.fails_at_pct, 0)} %`;
-      const how = t.bisected ? `bisected on the server to ${fmt(t.tolerance_pct, 0)} %` : "from the sweep's points";
+      const how = `bisected on the server to ${fmt(t.tolerance_pct, 0)} %, ${t.probes.length} more simulations`;
       text = `Walkable threshold: ${up}; ${fails} (${how})${t.monotone ? "" : "; not monotone: walks again above a failure"}.`;
     }
     $("sweep-threshold").textContent = text;
@@ -98,36 +100,20 @@ export class SweepView {
         concurrency: this.concurrency, signal: this.controller.signal,
         onPoint: (point, done, total) => {
           this.points.push(point);
-          this.threshold = bracket(this.points);
           this.progress(done, total);
           this.setBusy(true, `${done} of ${total} severities simulated…`);
           this.draw();
         },
       });
-      const seconds = ((performance.now() - started) / 1000).toFixed(1);
-      this.setBusy(false, `${severities.length} severities simulated in ${seconds} s.`);
-    } catch (error) {
-      if (error.name !== "AbortError") this.setBusy(false, `Sweep stopped: ${error.message}`);
-    } finally {
-      this.controller = null;
-    }
-  }
-
-  async refine() {
-    const state = this.getState();
-    const severities = this.severities();
-    this.controller = new AbortController();
-    this.progress(null, 1);
-    this.setBusy(true, "Bisecting the threshold on the server…");
-    try {
-      const out = await bisect(state, severities, this.controller.signal);
+      this.setBusy(true, `${severities.length} severities simulated; bisecting the threshold on the server…`);
+      const out = await threshold(state, severities, this.controller.signal);
       this.points = out.points;
       this.threshold = out.threshold;
-      this.progress(1, 1);
-      this.setBusy(false, "Threshold bisected.");
       this.draw();
+      const seconds = ((performance.now() - started) / 1000).toFixed(1);
+      this.setBusy(false, `${severities.length} severities simulated and the threshold bisected in ${seconds} s.`);
     } catch (error) {
-      if (error.name !== "AbortError") this.setBusy(false, `Bisection stopped: ${error.message}`);
+      if (error.name !== "AbortError") this.setBusy(false, `Sweep stopped: ${error.message}`);
     } finally {
       this.controller = null;
     }
