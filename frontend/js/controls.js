@@ -44,7 +44,8 @@ export class Controls {
     const simulate = (immediate) => () => this.valid() && this.onChange("simulate", { immediate });
     $("preset").addEventListener("change", () => {
       const preset = this.presets.get($("preset").value);
-      if (preset) $("severity").value = String(Math.min(preset.default_severity_pct ?? meta.severity.default, preset.max_severity_pct));
+      const severity = preset?.default_severity_pct ?? meta.severity.default;
+      if (preset) $("severity").value = String(Math.min(severity, preset.max_severity_pct));
       this.describePreset();
       simulate(true)();
     });
@@ -92,7 +93,8 @@ export class Controls {
     const normal = !preset || preset.name === "normal";
     $("severity").disabled = normal;
     $("severity-note").textContent = normal ? "No severity for the normal gait."
-      : `${meta.severity.min} % = normal, ${paper} % = the paper's case, up to ${Math.floor(preset.max_severity_pct)} % (total loss).`;
+      : `${meta.severity.min} % = normal, ${paper} % = the paper's case, `
+        + `up to ${Math.floor(preset.max_severity_pct)} % (total loss).`;
   }
 
   describePreset() {
@@ -100,7 +102,8 @@ export class Controls {
     if (!preset) return;
     $("severity").max = String(Math.floor(preset.max_severity_pct));
     $("preset-description").textContent = preset.description;
-    $("preset-paper").textContent = `Ephanov & Hurmuzlu (2001) ${preset.paper_section}. At ${meta.paper_severity_pct} %: ${preset.parameters}.`;
+    $("preset-paper").textContent = `Ephanov & Hurmuzlu (2001) ${preset.paper_section}. `
+      + `At ${meta.paper_severity_pct} %: ${preset.parameters}.`;
     const oneSided = preset.affected_side === "one";
     $("side-label").textContent = oneSided ? "Affected side" : "Leg shown";
     $("side-note").textContent = oneSided ? "The weak leg; its gait cycle is plotted."
@@ -158,6 +161,7 @@ export class Controls {
     $("max-steps").value = String(state.maxSteps);
     this.custom.set(state.custom);
     this.showSeverity();
-    if (state.custom.length || JSON.stringify(state.gait) !== JSON.stringify(defaults().gait)) $("advanced").open = true;
+    const changed = JSON.stringify(state.gait) !== JSON.stringify(defaults().gait);
+    if (state.custom.length || changed) $("advanced").open = true;
   }
 }

@@ -21,9 +21,8 @@ def meta(server):
 
 
 def attrs(page, selector: str) -> dict:
-    return page.evaluate("""s => { const e = document.querySelector(s);
-        return {min: e.getAttribute('min'), max: e.getAttribute('max'), step: e.getAttribute('step'), value: e.value}; }""",
-                         selector)
+    return page.evaluate("""s => { const e = document.querySelector(s); const a = n => e.getAttribute(n);
+        return {min: a('min'), max: a('max'), step: a('step'), value: e.value}; }""", selector)
 
 
 def number(text):
