@@ -17,6 +17,7 @@ from pathogait.clinical.pathology import ACTIONS, MuscleModifier
 from pathogait.clinical.phases import HUMAN_TOE_OFF_PCT, RANCHO_PHASES
 from pathogait.clinical.presets import PRESETS
 from pathogait.control.constraints import GAIT_RANGES, GaitParameters, StepLengthReading
+from pathogait.engine.options import STEPS_RANGE, SimulationOptions
 from pathogait.vocabulary import JOINTS, SIDES
 
 
@@ -43,8 +44,8 @@ def test_meta_states_the_core_constants(client):
         assert field["label"] and field["unit"] and 0 < field["step"] < field["max"] - field["min"]
     assert [r["value"] for r in meta["step_length_readings"]] == [r.value for r in StepLengthReading]
     assert meta["default_step_length_reading"] == gait.step_length_reading.value
-    assert (meta["max_steps"]["min"], meta["max_steps"]["max"], meta["max_steps"]["default"]) == (1, MAX_STEPS, 40)
-    assert meta["max_steps"]["default"] == core.max_steps
+    steps = (meta["max_steps"]["min"], meta["max_steps"]["max"], meta["max_steps"]["default"])
+    assert steps == (*STEPS_RANGE, SimulationOptions().max_steps) == (1, MAX_STEPS, core.max_steps) == (1, 500, 40)
     severity = meta["severity"]
     assert severity["min"] == 0 and severity["max"] == max(p.max_severity_pct for p in PRESETS.values())
     assert severity["default"] == core.severity_pct == meta["paper_severity_pct"] == 100

@@ -9,6 +9,7 @@ from pathogait.clinical.pathology import MuscleModifier
 from pathogait.clinical.presets import PAPER_SEVERITY_PCT, PRESETS
 from pathogait.control.constraints import GaitParameters
 from pathogait.control.sliding_mode import ControllerGains
+from pathogait.engine.options import SimulationOptions
 from pathogait.errors import PathogaitError
 from pathogait.vocabulary import SIDES
 
@@ -26,7 +27,7 @@ class AnalysisRequest:
     custom: tuple[MuscleModifier, ...] = ()
     reference: str = DEFAULT_REFERENCE
     hip: str = "flexion"  # or "thigh_inclination" (adults only)
-    max_steps: int = 40
+    max_steps: int = SimulationOptions.max_steps
     gains: ControllerGains = field(default_factory=ControllerGains)
 
     def __post_init__(self) -> None:

@@ -8,6 +8,8 @@ from pathogait.errors import PathogaitError
 from pathogait.vocabulary import SIDES
 
 ENGINES = ("compiled", "scipy")
+#: Steps a walk may be asked to simulate (inclusive).
+STEPS_RANGE = (1, 500)
 #: The terminal events of a step, in the order both engines report them.
 EVENTS = ("touchdown", "fall-hip", "fall-torso", "singular", "diverged")
 
@@ -62,8 +64,9 @@ class SimulationOptions:
     def __post_init__(self) -> None:
         if self.engine not in ENGINES:
             raise PathogaitError("engine", f"must be one of {', '.join(ENGINES)}, got {self.engine!r}")
-        if not isinstance(self.max_steps, int) or not 1 <= self.max_steps <= 500:
-            raise PathogaitError("max_steps", f"must be an integer in [1, 500], got {self.max_steps!r}")
+        lo, hi = STEPS_RANGE
+        if not isinstance(self.max_steps, int) or not lo <= self.max_steps <= hi:
+            raise PathogaitError("max_steps", f"must be an integer in [{lo}, {hi}], got {self.max_steps!r}")
         if self.first_stance not in SIDES:
             raise PathogaitError("first_stance", f"must be 'right' or 'left', got {self.first_stance!r}")
 

@@ -15,10 +15,11 @@ from pathogait.clinical.norms import HIP_OPTIONS
 from pathogait.clinical.pathology import ACTIONS, MuscleModifier
 from pathogait.clinical.presets import PRESETS
 from pathogait.control.constraints import GAIT_RANGES, GaitParameters, StepLengthReading
+from pathogait.engine.options import STEPS_RANGE
 from pathogait.vocabulary import JOINTS, SIDES
 
-#: SimulationOptions accepts 1..500 steps (tests pin the agreement).
-MAX_STEPS = 500
+#: The most steps a walk may be asked for (SimulationOptions' range).
+MAX_STEPS = STEPS_RANGE[1]
 #: One modifier per muscle group at most.
 MAX_CUSTOM = len(JOINTS) * len(ACTIONS) * len(SIDES)
 #: A sweep evaluates at most this many listed severities (then bisects).
@@ -108,7 +109,7 @@ class _Common(_Strict):
                            description="human reference dataset id (GET /api/references)")
     hip: Literal[HIP_OPTIONS] = Field(_CORE.hip, description="compare the hip as flexion or thigh inclination "
                                                              "(thigh_inclination: adults only)")
-    max_steps: int = Field(_CORE.max_steps, ge=1, le=MAX_STEPS, description="steps to simulate at most")
+    max_steps: int = Field(_CORE.max_steps, ge=STEPS_RANGE[0], le=MAX_STEPS, description="steps to simulate at most")
 
 
 class SimulateIn(_Common):
