@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from functools import cache
 from typing import Literal
 
 import numpy as np
@@ -38,9 +39,15 @@ _READINGS = {StepLengthReading.FOOT_SEPARATION: "foot separation (SL between the
 _HIP = {"flexion": "hip flexion", "thigh_inclination": "thigh inclination (adults)"}
 
 
+@cache
+def _properties(model) -> dict:
+    """The JSON schema of a request model's fields: the bounds and defaults the API validates with."""
+    return model.model_json_schema()["properties"]
+
+
 def _number(model, name: str) -> dict:
     """A numeric field of a request model as its JSON schema states it (bounds of the non-null branch)."""
-    spec = model.model_json_schema()["properties"][name]
+    spec = _properties(model)[name]
     bounds = next((b for b in spec.get("anyOf", [spec]) if b.get("type") in ("number", "integer")), spec)
     label, step = _INPUTS[name]
     return {"name": name, "label": label, "unit": spec.get("unit", "1"), "min": bounds.get("minimum"),
@@ -49,11 +56,17 @@ def _number(model, name: str) -> dict:
 
 
 def _property(model, name: str, key: str):
-    return model.model_json_schema()["properties"][name][key]
+    return _properties(model)[name][key]
+
+
+def _numbers(model) -> list[dict]:
+    """The numeric fields of a request model, in their order."""
+    return [_number(model, name) for name, field in model.model_fields.items()
+            if field.annotation in (float, float | None)]
 
 
 def _meta() -> dict:
-    gait = [_number(GaitIn, name) for name, field in GaitIn.model_fields.items() if field.annotation is float]
+    gait = _numbers(GaitIn)
     return {
         "gait": gait,
         "step_length_readings": [{"value": r.value, "label": _READINGS[r]} for r in StepLengthReading],
@@ -65,7 +78,7 @@ def _meta() -> dict:
         "sides": [{"value": side, "label": side.capitalize()} for side in SIDES],
         "default_side": _property(PathologyIn, "side", "default"),
         "joints": list(JOINTS), "actions": list(ACTIONS),
-        "modifier_kinds": [_number(ModifierIn, "strength"), _number(ModifierIn, "max_torque_nm")],
+        "modifier_kinds": _numbers(ModifierIn),
         "max_custom": _property(PathologyIn, "custom", "maxItems"),
         "max_sweep_severities": _property(SweepIn, "severities", "maxItems"),
         "sweep_tolerance_pct": TOLERANCE_PCT,
