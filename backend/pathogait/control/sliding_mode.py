@@ -33,6 +33,13 @@ from pathogait.physics.model import BipedParameters
 
 LAWS = ("slotine_li", "computed_torque")
 
+#: Ranges (inclusive) in which studies vary the gains (the atlas' axes): Λ = λ I (1/s) and K (rad/s²), wide
+#: enough around the defaults (10, 20) to let the model fail on its own; ControllerGains itself only needs > 0.
+GAIN_RANGES = {
+    "lam": (1.0, 100.0),
+    "k": (1.0, 200.0),
+}
+
 
 @dataclass(frozen=True)
 class ControllerGains:
