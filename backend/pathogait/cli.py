@@ -1,4 +1,4 @@
-"""Command line: simulate, compare, references, reproduce, serve."""
+"""Command line: simulate, compare, references, reproduce, serve, atlas."""
 
 from __future__ import annotations
 
@@ -113,6 +113,38 @@ def cmd_serve(args: argparse.Namespace) -> int:
     return run(host=args.host, port=args.port, workers=args.workers)
 
 
+def _axis(text: str):
+    """An atlas axis from ``name:lo:hi:n``."""
+    from pathogait.analysis.atlas import Axis
+
+    try:
+        name, lo, hi, n = text.split(":")
+        return Axis(name, float(lo), float(hi), int(n))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected name:lo:hi:n, got {text!r}") from None
+    except PathogaitError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def cmd_atlas(args: argparse.Namespace) -> int:
+    from pathogait.analysis.atlas_dask import run_atlas
+
+    def progress(done: int, total: int) -> None:
+        print(f"\r{done}/{total} cells", end="", file=sys.stderr, flush=True)
+
+    run = run_atlas(_request(args), args.x, args.y, args.out, scheduler=args.scheduler, workers=args.workers,
+                    batch=args.batch, progress=None if args.json else progress)
+    summary = {"out": args.out, "cells": len(run.frame), "walking": int(run.frame["walking"].sum()),
+               "batches": run.batches, "computed_cells": run.computed, "seconds": run.seconds,
+               "cells_per_s": run.computed / run.seconds if run.computed else None}
+    if args.json:
+        _print_json(summary)
+    else:
+        print(f"\n{summary['cells']} cells ({summary['walking']} walking) in {run.seconds:.1f} s, "
+              f"{run.computed} computed now (the rest resumed from disk); wrote {args.out}")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="pathogait", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -138,6 +170,18 @@ def main(argv: list[str] | None = None) -> int:
     srv.add_argument("--port", type=int, default=None, help="port (default from settings: 8000)")
     srv.add_argument("--workers", type=int, default=None, help="simulation worker processes (default: cores)")
     srv.set_defaults(func=cmd_serve)
+    atl = sub.add_parser("atlas", help="a preset over a grid of two parameters, on a Dask cluster (docs/atlas.md)")
+    _add_gait_options(atl)
+    atl.add_argument("--x", type=_axis, required=True, help="first axis, name:lo:hi:n (severity, step_length, "
+                                                             "speed, clearance, knee_bias, lam, k)")
+    atl.add_argument("--y", type=_axis, required=True, help="second axis, name:lo:hi:n")
+    atl.add_argument("--out", required=True, help="output file, .parquet or .csv (resumes from <out>.parts/)")
+    atl.add_argument("--scheduler", default=None, help="tcp://host:port of a running Dask scheduler "
+                                                       "(default: a LocalCluster on this machine)")
+    atl.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (default 2)")
+    atl.add_argument("--batch", type=int, default=None, help="cells per Dask task (default: DEFAULT_BATCH of "
+                                                             "pathogait.analysis.atlas_dask)")
+    atl.set_defaults(func=cmd_atlas)
     args = parser.parse_args(argv)
     try:
         return args.func(args)

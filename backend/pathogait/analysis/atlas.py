@@ -6,7 +6,7 @@ source of that range: severity from the preset (``Preset.max_severity_pct``), th
 summarised by :func:`~pathogait.analysis.sweep.summarise` plus what a map needs (:func:`cell_summary`).
 
 Walkable boundary (:func:`walkable_boundary`): the edges shared by two grid neighbours (left/right or
-below/above) of which one walks and the other fell or failed; a cell without a result (timeout, not run)
+below/above) of which one walks and the other fell or failed; a cell without a walk (timeout, undefined)
 draws no edge. An edge lies half-way between the two cell centres and spans the cell in the other axis.
 """
 
@@ -50,8 +50,10 @@ AXES = {
     "lam": AxisKind("1/s", "sliding-surface slope Λ = λ I of the controller", "lam"),
     "k": AxisKind("rad/s²", "switching gain K of the controller", "k"),
 }
-#: Statuses that count as "not walking" for the boundary (a timeout or a cell not run says nothing).
+#: Statuses that count as "not walking" for the boundary (a timeout or an undefined cell says nothing).
 NOT_WALKING = (Status.FELL.value, Status.FAILED.value)
+#: Status of a cell whose analysis is not defined (see :func:`undefined_cell`).
+UNDEFINED = "undefined"
 #: Decimals kept of each axis value (so that 0.1 + 0.2 is 0.3 in the requests, the cache keys and the URL).
 VALUE_DECIMALS = 10
 
@@ -161,9 +163,21 @@ def cell_summary(out: dict) -> dict:
     }
 
 
+def undefined_cell(request: AnalysisRequest, exc: PathogaitError) -> dict:
+    """The summary of a cell whose analysis is not defined (e.g. a polio cap relative to a normal gait that
+    does not walk there): status ``undefined``, the reason in message and its field in cause."""
+    keys = ("sagittal_gps_deg", "effort_abs_impulse_nms", "step_time_s", "failure_step", "gvs_normal",
+            "sagittal_gps_normal_deg", "min_normal_force_n")
+    return {"severity_pct": request.severity_pct, "status": UNDEFINED, "message": exc.detail, "walking": False,
+            "cause": exc.field, "steps": 0, **dict.fromkeys(keys)}
+
+
 def evaluate_cell(request: AnalysisRequest, data_dir=None) -> dict:
-    """Analyse one cell's request and summarise it for the atlas."""
-    return cell_summary(analyse(request, data_dir))
+    """Analyse one cell's request and summarise it for the atlas (:func:`undefined_cell` if it cannot be)."""
+    try:
+        return cell_summary(analyse(request, data_dir))
+    except PathogaitError as exc:
+        return undefined_cell(request, exc)
 
 
 #: The columns of an atlas frame after the two axis columns (units in docs/atlas.md).
