@@ -10,6 +10,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
+from pathogait.analysis.atlas import AXES, Axis, axis_range
 from pathogait.analysis.request import AnalysisRequest
 from pathogait.clinical.norms import HIP_OPTIONS
 from pathogait.clinical.pathology import ACTIONS, MuscleModifier
@@ -145,3 +146,60 @@ class SweepIn(_Common):
         """The common request; the sweep sets each severity."""
         return AnalysisRequest(gait=self.gait.to_core(), preset=self.preset, side=self.side,
                                reference=self.reference, hip=self.hip, max_steps=self.max_steps)
+
+
+#: An atlas in the dashboard has at most this many values per axis (the CLI has no limit).
+MAX_ATLAS_VALUES = 21
+
+
+class AtlasAxisIn(_Strict):
+    """One axis of an atlas: ``n`` evenly spaced values from ``lo`` to ``hi``, within the parameter's range."""
+
+    name: Literal[tuple(AXES)] = Field(description="parameter: " + "; ".join(
+        f"{name} ({kind.unit}) {kind.description}" for name, kind in AXES.items()))
+    lo: float = Field(description="first value (the parameter's unit)")
+    hi: float = Field(description="last value, above lo (the parameter's unit)")
+    n: int = Field(ge=2, le=MAX_ATLAS_VALUES, description="number of values")
+
+    @model_validator(mode="after")
+    def _ordered(self):
+        if not self.lo < self.hi:
+            raise ValueError(f"lo must be below hi, got {self.lo:g} and {self.hi:g}")
+        return self
+
+    def to_core(self) -> Axis:
+        return Axis(self.name, self.lo, self.hi, self.n)
+
+
+class AtlasIn(_Common):
+    """POST /api/atlas: one preset over a grid of two parameters (the others as given here)."""
+
+    preset: Literal[tuple(PRESETS)] = Field(description="pathology preset (GET /api/presets)")
+    severity: float = Field(_CORE.severity_pct, ge=0, le=MAX_SEVERITY_PCT, json_schema_extra={"unit": "%"},
+                            description="severity when it is not an axis (%), within the preset's range")
+    side: Literal[SIDES] = Field(_CORE.side, description="affected leg of a one-sided preset; leg of the cycle")
+    x: AtlasAxisIn = Field(description="the first axis (columns of the map)")
+    y: AtlasAxisIn = Field(description="the second axis (rows of the map), another parameter than x")
+
+    @field_validator("severity")
+    @classmethod
+    def _severity_within_preset(cls, severity: float, info: ValidationInfo) -> float:
+        return check_severity(info.data["preset"], severity) if "preset" in info.data else severity
+
+    @field_validator("x", "y")
+    @classmethod
+    def _axis_within_range(cls, axis: AtlasAxisIn, info: ValidationInfo) -> AtlasAxisIn:
+        if "preset" in info.data:
+            lo, hi = axis_range(axis.name, info.data["preset"])
+            if axis.lo < lo or axis.hi > hi:
+                raise ValueError(f"{axis.name} must lie in [{lo:g}, {hi:g}] {AXES[axis.name].unit}, "
+                                 f"got [{axis.lo:g}, {axis.hi:g}]")
+        if info.field_name == "y" and "x" in info.data and info.data["x"].name == axis.name:
+            raise ValueError(f"y must vary another parameter than x ({axis.name})")
+        return axis
+
+    def to_core(self) -> tuple[AnalysisRequest, Axis, Axis]:
+        """The base request (axes applied per cell) and the two axes."""
+        base = AnalysisRequest(gait=self.gait.to_core(), preset=self.preset, severity_pct=self.severity,
+                               side=self.side, reference=self.reference, hip=self.hip, max_steps=self.max_steps)
+        return base, self.x.to_core(), self.y.to_core()

@@ -52,12 +52,17 @@ async def _analysis_body(pool: WorkerPool, request: AnalysisRequest, data_dir) -
         return encode(timeout_result(request, exc)), False
 
 
-async def _point(pool: WorkerPool, cache: ResultCache, request: AnalysisRequest, data_dir) -> dict:
-    """One sweep point: the summary of the request's analysis, from (and into) the /api/simulate cache."""
+async def cached_analysis(pool: WorkerPool, cache: ResultCache, request: AnalysisRequest, data_dir) -> dict:
+    """The request's analysis (decoded), from (and into) the /api/simulate cache; the caller holds admission."""
     (body, _), _ = await cache.get_or_compute(cache_key("simulate", request.canonical()),
                                               lambda: _analysis_body(pool, request, data_dir),
                                               keep=lambda value: value[1])
-    return sweep.summarise(json.loads(body))
+    return json.loads(body)
+
+
+async def _point(pool: WorkerPool, cache: ResultCache, request: AnalysisRequest, data_dir) -> dict:
+    """One sweep point: the summary of the request's analysis."""
+    return sweep.summarise(await cached_analysis(pool, cache, request, data_dir))
 
 
 async def severity_sweep(pool: WorkerPool, cache: ResultCache, base: AnalysisRequest, severities: list[float],
