@@ -71,6 +71,10 @@ export async function postJSON(path, body, signal) {
   return (await request(path, { method: "POST", body, signal })).json();
 }
 
+export async function deleteJSON(path, signal) {
+  return (await request(path, { method: "DELETE", signal })).json();
+}
+
 /** The simulation's gait cycle as CSV text. */
 export async function postCSV(path, body, signal) {
   return (await request(path, { method: "POST", body, signal, accept: "text/csv" })).text();
@@ -83,4 +87,8 @@ export const api = {
   simulate: (body, signal) => postJSON("/api/simulate", body, signal),
   simulateCSV: (body, signal) => postCSV("/api/simulate?format=csv", body, signal),
   sweep: (body, signal) => postJSON("/api/sweep", body, signal),
+  atlasAxes: (preset, signal) => getJSON(`/api/atlas/axes?preset=${encodeURIComponent(preset)}`, signal),
+  atlas: (body, signal) => postJSON("/api/atlas", body, signal),
+  atlasProgress: (id, since, signal) => getJSON(`/api/atlas/${encodeURIComponent(id)}?since=${since}`, signal),
+  atlasCancel: (id, signal) => deleteJSON(`/api/atlas/${encodeURIComponent(id)}`, signal),
 };

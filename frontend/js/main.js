@@ -2,6 +2,8 @@
 // simulation runner and the views.
 
 import { api } from "./api.js";
+import { stateAtCell } from "./atlas-state.js";
+import { AtlasView } from "./atlas.js";
 import { Controls } from "./controls.js";
 import { buildPlotCards, plotTitle } from "./cycle-plots.js";
 import { $ } from "./dom.js";
@@ -25,6 +27,7 @@ const page = {
 let controls;
 let stick;
 let sweep;
+let atlas;
 let busySince = 0;
 let busyTimer = null;
 
@@ -120,8 +123,10 @@ function markField(field) {
 
 /** An input changed: "simulate" (a new request), "view" (redraw the result shown) or "url" (state only). */
 function onControlChange(what, { immediate }) {
-  page.state = { ...controls.read(page.state), sweep: sweep.inputs() };
+  const preset = page.state.preset;
+  page.state = { ...controls.read(page.state), sweep: sweep.inputs(), atlas: atlas.inputs() };
   sweep.setMax(page.presets.get(page.state.preset)?.max_severity_pct ?? 100);
+  if (page.state.preset !== preset) atlas.setAxes(page.state.preset).catch((e) => renderError($("status"), e));
   syncURL();
   if (what === "simulate") runner.schedule(page.state, { immediate });
   else if (what === "view" && page.result) redraw();
@@ -186,6 +191,19 @@ async function boot() {
     },
     onInputs: () => onControlChange("url", { immediate: true }),
   });
+  atlas = new AtlasView({
+    getState: () => page.state,
+    onOpen: (values) => {
+      const next = stateAtCell(page.state, values);
+      if (!next) return false;
+      page.state = next;
+      controls.write(page.state);
+      onControlChange("simulate", { immediate: true });
+      $("plots").scrollIntoView({ behavior: "smooth" });
+      return true;
+    },
+    onInputs: () => onControlChange("url", { immediate: true }),
+  });
   applyProjector();
   let presets;
   let references;
@@ -206,10 +224,15 @@ async function boot() {
   sweep.concurrency = Math.max(1, Math.min(4, health.workers || 2));
   await sweep.draw();
   sweep.bindClicks();
+  await atlas.setAxes(page.state.preset);
+  atlas.setInputs(page.state.atlas);
+  await atlas.draw();
+  atlas.bindClicks();
   syncURL();
   await renderEmpty(page.state, page.presets, "Simulating…", await refsOf(page.state));
   runner.schedule(page.state, { immediate: true });
   if (page.state.sweep.run) sweep.run();
+  if (page.state.atlas.run) atlas.run();
 }
 
 boot();

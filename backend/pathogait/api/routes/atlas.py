@@ -3,17 +3,19 @@
 from __future__ import annotations
 
 import asyncio
-from typing import Annotated
+from typing import Annotated, Literal
 
 from fastapi import APIRouter, Depends, Query, Request, Response
 
+from pathogait.analysis.atlas import AXES, axis_range
 from pathogait.api.deps import CacheDep, PoolDep, SettingsDep
 from pathogait.api.errors import FieldHTTPException
 from pathogait.api.routes.simulate import ERRORS
 from pathogait.api.schemas.requests import AtlasIn
-from pathogait.api.schemas.responses import AtlasOut, ErrorOut
+from pathogait.api.schemas.responses import AtlasAxisRangeOut, AtlasOut, ErrorOut
 from pathogait.api.services.atlas_jobs import RUNNING, AtlasJob, AtlasJobs
 from pathogait.api.services.worker import encode
+from pathogait.clinical.presets import PRESETS
 
 router = APIRouter(tags=["atlas"])
 NOT_FOUND = {404: {"model": ErrorOut}}
@@ -49,6 +51,14 @@ async def start_atlas(body: AtlasIn, pool: PoolDep, cache: CacheDep, settings: S
     base, x, y = body.to_core()
     job = await jobs.start(pool, cache, base, x, y, settings.data_dir)
     return _body(job, 0, 202 if job.state == RUNNING else 200)
+
+
+@router.get("/atlas/axes", response_model=list[AtlasAxisRangeOut])
+def atlas_axes(preset: Literal[tuple(PRESETS)] = Query("normal", description="the preset (severity's range)")
+               ) -> list[dict]:
+    """The parameters an atlas can vary, with unit, description and range (severity: the preset's)."""
+    return [{"name": name, "unit": kind.unit, "description": kind.description,
+             **dict(zip(("lo", "hi"), axis_range(name, preset)))} for name, kind in AXES.items()]
 
 
 @router.get("/atlas/{job_id}", response_model=AtlasOut, responses=NOT_FOUND)

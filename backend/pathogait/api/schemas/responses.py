@@ -133,6 +133,14 @@ class SweepOut(BaseModel):
     threshold: ThresholdOut
 
 
+class AtlasAxisRangeOut(BaseModel):
+    name: str
+    unit: str
+    description: str
+    lo: float = Field(description="smallest value accepted")
+    hi: float = Field(description="largest value accepted")
+
+
 class AtlasAxisOut(BaseModel):
     name: str
     lo: float
