@@ -161,7 +161,7 @@ export class AtlasView {
       const range = this.axes.get(a.name);
       if (!range) return `${which}: choose a parameter`;
       if (!(a.lo < a.hi)) return `${which}: "from" must be below "to"`;
-      if (a.lo < range.lo || a.hi > range.hi) return `${which}: ${a.name} must lie in [${range.lo}, ${fmt(range.hi, 3)}] ${range.unit}`;
+      if (a.lo < range.lo || a.hi > range.hi) return `${which}: ${a.name} must lie in [${+range.lo.toFixed(3)}, ${+range.hi.toFixed(3)}] ${range.unit}`;
       if (!(Number.isInteger(a.n) && a.n >= 2 && a.n <= ATLAS_MAX_VALUES)) return `${which}: 2 to ${ATLAS_MAX_VALUES} values`;
     }
     return x.name === y.name ? "the two axes must vary different parameters" : "";
