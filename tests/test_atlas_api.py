@@ -4,13 +4,18 @@ the queue place."""
 from __future__ import annotations
 
 import asyncio
+import json
 import time
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
-from pathogait.analysis.atlas import axis_range, cell_summary
+from pathogait.analysis.atlas import AXES, axis_range, cell_summary
+from pathogait.api.schemas.requests import AtlasIn
 from pathogait.api.services import worker as jobs
 from pathogait.api.services.atlas_jobs import AtlasJobs
+from pathogait.clinical.presets import PRESETS
 
 #: Poliomyelitis at 0 % walks and at 100 % fails (README): a boundary in between.
 BODY = {"preset": "poliomyelitis", "max_steps": 3, "x": {"name": "severity", "lo": 0, "hi": 100, "n": 2},
@@ -119,3 +124,38 @@ def test_a_full_queue_is_503(make_client, monkeypatch):
         second = c.post("/api/atlas", json={**BODY, "max_steps": 5})
         assert first.status_code == 202 and second.status_code == 503 and "retry-after" in second.headers
         c.delete(f"/api/atlas/{first.json()['id']}")
+
+
+numbers = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-5, 600), st.text(max_size=4),
+                    st.none())
+axis = st.one_of(st.fixed_dictionaries({"name": st.sampled_from([*AXES, "height"]), "lo": numbers, "hi": numbers,
+                                        "n": st.one_of(st.integers(-1, 30), numbers)}), numbers)
+atlas_bodies = st.fixed_dictionaries({"preset": st.sampled_from([*PRESETS, "nobody"])}, optional={
+    "x": axis, "y": axis, "severity": numbers, "side": st.sampled_from(["right", "left", "up"]),
+    "max_steps": numbers, "gait": st.fixed_dictionaries({}, optional={"speed": numbers, "knee_bias": numbers})})
+
+
+@pytest.fixture(scope="module")
+def stubbed(make_client):
+    """An app whose pool answers a fall at once, without a cache (every request is validated)."""
+    with make_client(cache_size=0) as c:
+        async def run(func, request, data_dir):
+            return jobs.encode({"input": request.canonical(), "severity_pct": request.severity_pct, "status": "fell",
+                                "message": "", "effort": None, "comparison": None, "spatiotemporal": None,
+                                "failure": None, "steps": []})
+        c.app.state.pool.run = run
+        yield c
+
+
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(body=atlas_bodies)
+def test_any_atlas_body_is_accepted_by_the_schema_or_422_naming_one_of_its_fields(stubbed, body):
+    r = stubbed.post("/api/atlas", content=json.dumps(body, allow_nan=True), headers={"content-type": "application/json"})
+    assert r.status_code in (200, 202, 422), r.text
+    if r.status_code == 422:
+        field = r.json()["errors"][0]["field"]
+        required = {name for name, f in AtlasIn.model_fields.items() if f.is_required()}
+        assert field.split(".")[0] in set(body) | required, (field, body)  # present, or missing and required
+    else:
+        AtlasIn.model_validate_json(json.dumps(body))
+        finish(stubbed, r.json())
