@@ -3,6 +3,10 @@
 from __future__ import annotations
 
 import json
+import os
+import signal
+import threading
+import time
 
 import pandas as pd
 import pytest
@@ -79,3 +83,20 @@ def test_the_cli_refuses_a_malformed_axis(axis, capsys):
     with pytest.raises(SystemExit) as exc:
         main(["atlas", "--x", axis, "--y", "severity:0:100:3", "--out", "x.parquet"])
     assert exc.value.code == 2 and "--x" in capsys.readouterr().err
+
+
+def test_a_worker_killed_mid_run_loses_nothing(client, one_process, tmp_path):
+    """SIGKILL one worker process once the first batch is in: its batches are re-run elsewhere (last test: the
+    nanny restarts the worker)."""
+    victim = next(iter(client.run(os.getpid).values()))
+    done = []
+
+    def kill_after_first_batch():
+        while not done:
+            time.sleep(0.02)
+        os.kill(victim, signal.SIGKILL)
+
+    threading.Thread(target=kill_after_first_batch, daemon=True).start()
+    run = run_atlas(BASE, X, Y, tmp_path / "atlas.parquet", client=client, batch=1, progress=lambda d, t: done.append(d))
+    assert run.computed == 6 and victim not in client.run(os.getpid).values()
+    pd.testing.assert_frame_equal(run.frame, one_process)
