@@ -1,10 +1,10 @@
 """An atlas of any size on ``dask.distributed``: cells batched per task, each batch streamed to disk as it ends.
 
 Batches are written to ``<out>.parts/batch-NNNNN.parquet`` (next to ``spec.json``, the atlas' canonical input)
-as soon as they finish, so a run that stops (a lost worker is re-run by the scheduler; a lost client or machine
-leaves the parts) resumes without redoing the batches on disk. When every batch is there they are joined into
-``out`` (.parquet or .csv) and the parts folder is removed. Each cell is :func:`~pathogait.analysis.atlas.evaluate_cell`,
-exactly as in one process, so both give identical frames.
+as soon as they finish. A lost worker's batches are re-run by the scheduler; a run that stops altogether (client
+or machine lost) leaves the parts and resumes without redoing them. When every batch is there they are joined
+into ``out`` (.parquet or .csv) and the parts folder is removed. Each cell is
+:func:`~pathogait.analysis.atlas.evaluate_cell`, exactly as in one process, so both give identical frames.
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ DEFAULT_BATCH = 8
 @dataclass(frozen=True)
 class AtlasRun:
     """What a distributed run did: the frame, its batches, the cells computed now (the rest were on disk) and
-    the wall-clock time (s)."""
+    the wall-clock time (s; starting a LocalCluster included)."""
 
     frame: pd.DataFrame
     batches: int
@@ -72,7 +72,10 @@ def run_atlas(base: AnalysisRequest, x: Axis, y: Axis, out: str | Path, *, clien
     task (default :data:`DEFAULT_BATCH`). ``progress(done, total)``
     is called as batches finish (cells).
     """
-    from distributed import Client, LocalCluster, as_completed
+    try:
+        from distributed import Client, LocalCluster, as_completed
+    except ImportError:
+        raise PathogaitError("dask", "the atlas on a cluster needs dask.distributed: pip install 'pathogait[atlas]'")
 
     out = Path(out)
     if out.suffix not in (".parquet", ".csv"):
@@ -94,7 +97,7 @@ def run_atlas(base: AnalysisRequest, x: Axis, y: Axis, out: str | Path, *, clien
                                        dashboard_address=None)
             client = Client(cluster or scheduler)
         try:
-            futures = {client.submit(run_batch, batches[k], x, y, data_dir, pure=False, retries=2): k for k in todo}
+            futures = {client.submit(run_batch, batches[k], x, y, data_dir, pure=False): k for k in todo}
             done = sum(len(b) for k, b in enumerate(batches) if k not in futures.values())
             for future in as_completed(futures):
                 k = futures[future]
