@@ -1,4 +1,5 @@
-// The atlas' part of the page state: its two axes and measure, their URL form and the POST /api/atlas body.
+// The atlas' part of the page state (page.state.atlas): its two axes and measure, their URL form, the
+// POST /api/atlas body and the main view's state at a cell.
 // Axis ranges are the server's (GET /api/atlas/axes); here only the URL is parsed and written.
 
 /** Measures a cell can be coloured by: [column, label]. */
@@ -31,8 +32,9 @@ export function parseAxis(text, fallback) {
 
 export const formatAxis = (a) => `${a.name}:${+a.lo.toFixed(6)}:${+a.hi.toFixed(6)}:${a.n}`;
 
-/** The atlas state a URLSearchParams describes. */
-export function atlasFromQuery(q) {
+/** The atlas state a query string describes (the page's other inputs are state.js's). */
+export function atlasFromSearch(search) {
+  const q = new URLSearchParams(search);
   const measure = q.get("at_m");
   return {
     x: parseAxis(q.get("at_x"), ATLAS_DEFAULTS.x),
@@ -42,12 +44,14 @@ export function atlasFromQuery(q) {
   };
 }
 
-/** Write the atlas state into a URLSearchParams. */
-export function atlasToQuery(q, atlas) {
+/** A query string (state.js's) with the atlas state added. */
+export function withAtlas(search, atlas) {
+  const q = new URLSearchParams(search);
   q.set("at_x", formatAxis(atlas.x));
   q.set("at_y", formatAxis(atlas.y));
   q.set("at_m", atlas.measure);
   if (atlas.run) q.set("atlas", "1");
+  return q.toString();
 }
 
 /** The POST /api/atlas body from a POST /api/simulate body (its custom modifiers are not mapped) and the axes. */

@@ -111,6 +111,7 @@ export class AtlasView {
   async setAxes(preset) {
     const axes = await api.atlasAxes(preset);
     this.axes = new Map(axes.map((a) => [a.name, a]));
+    this.axesPreset = preset;
     for (const which of ["x", "y"]) {
       const select = $(`atlas-${which}-name`);
       const chosen = select.value;
@@ -176,6 +177,8 @@ export class AtlasView {
 
   async run() {
     await this.cancel();
+    const state = this.getState();
+    if (this.axesPreset !== state.preset) await this.setAxes(state.preset);  // severity's range is the preset's
     const problem = this.problem();
     $("atlas-error").textContent = problem;
     if (problem) return;
@@ -186,8 +189,7 @@ export class AtlasView {
     this.cells = [];
     const started = performance.now();
     try {
-      const state = this.getState();
-      this.job = await api.atlas(atlasBody(simulateBody(state), state.atlas), controller.signal);
+      this.job = await api.atlas(atlasBody(simulateBody(state), this.inputs()), controller.signal);
       this.cells = [...this.job.cells];
       this.setBusy(true, "Simulating the atlas…");
       this.progress();

@@ -2,7 +2,7 @@
 // simulation runner and the views.
 
 import { api } from "./api.js";
-import { stateAtCell } from "./atlas-state.js";
+import { atlasFromSearch, stateAtCell, withAtlas } from "./atlas-state.js";
 import { AtlasView } from "./atlas.js";
 import { Controls } from "./controls.js";
 import { buildPlotCards, plotTitle } from "./cycle-plots.js";
@@ -35,7 +35,7 @@ let busyTimer = null;
 window.pathogait = page;
 
 function syncURL() {
-  const search = `?${toSearch(page.state)}`;
+  const search = `?${withAtlas(toSearch(page.state), page.state.atlas)}`;
   if (search !== location.search) history.replaceState(null, "", search);
 }
 
@@ -123,10 +123,8 @@ function markField(field) {
 
 /** An input changed: "simulate" (a new request), "view" (redraw the result shown) or "url" (state only). */
 function onControlChange(what, { immediate }) {
-  const preset = page.state.preset;
-  page.state = { ...controls.read(page.state), sweep: sweep.inputs(), atlas: atlas.inputs() };
+  page.state = { ...controls.read(page.state), sweep: sweep.inputs() };
   sweep.setMax(page.presets.get(page.state.preset)?.max_severity_pct ?? 100);
-  if (page.state.preset !== preset) atlas.setAxes(page.state.preset).catch((e) => renderError($("status"), e));
   syncURL();
   if (what === "simulate") runner.schedule(page.state, { immediate });
   else if (what === "view" && page.result) redraw();
@@ -191,19 +189,6 @@ async function boot() {
     },
     onInputs: () => onControlChange("url", { immediate: true }),
   });
-  atlas = new AtlasView({
-    getState: () => page.state,
-    onOpen: (values) => {
-      const next = stateAtCell(page.state, values);
-      if (!next) return false;
-      page.state = next;
-      controls.write(page.state);
-      onControlChange("simulate", { immediate: true });
-      $("plots").scrollIntoView({ behavior: "smooth" });
-      return true;
-    },
-    onInputs: () => onControlChange("url", { immediate: true }),
-  });
   applyProjector();
   let presets;
   let references;
@@ -224,6 +209,23 @@ async function boot() {
   sweep.concurrency = Math.max(1, Math.min(4, health.workers || 2));
   await sweep.draw();
   sweep.bindClicks();
+  atlas = new AtlasView({
+    getState: () => page.state,
+    onOpen: (values) => {
+      const next = stateAtCell(page.state, values);
+      if (!next) return false;
+      page.state = next;
+      controls.write(page.state);
+      onControlChange("simulate", { immediate: true });
+      $("plots").scrollIntoView({ behavior: "smooth" });
+      return true;
+    },
+    onInputs: () => {
+      page.state = { ...page.state, atlas: atlas.inputs() };
+      onControlChange("url", { immediate: true });
+    },
+  });
+  page.state = { ...page.state, atlas: atlasFromSearch(location.search) };
   await atlas.setAxes(page.state.preset);
   atlas.setInputs(page.state.atlas);
   await atlas.draw();

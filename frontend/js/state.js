@@ -1,8 +1,6 @@
 // The page state (every input), its URL form and the API request it stands for.
 // The URL holds all of it, so a copied link reproduces the exact view.
 
-import { ATLAS_DEFAULTS, atlasFromQuery, atlasToQuery } from "./atlas-state.js";
-
 export const GAIT_FIELDS = [
   // [state key, URL key, label, unit, min, max, step, default]
   ["step_length", "sl", "Step length SL", "m", 0.1, 1.6, 0.01, 0.8],
@@ -33,7 +31,6 @@ export const DEFAULTS = Object.freeze({
   custom: Object.freeze([]),
   heatUnit: "deg",
   sweep: Object.freeze({ from: 0, to: 100, step: 10, run: false }),
-  atlas: ATLAS_DEFAULTS,
   projector: false,
 });
 
@@ -89,7 +86,6 @@ export function fromSearch(search) {
       step: number(q.get("sw_step"), 0.1, 1000, DEFAULTS.sweep.step),
       run: q.get("sweep") === "1",
     },
-    atlas: atlasFromQuery(q),
     projector: q.get("big") === "1",
   };
 }
@@ -113,7 +109,6 @@ export function toSearch(state) {
   q.set("sw_to", String(state.sweep.to));
   q.set("sw_step", String(state.sweep.step));
   if (state.sweep.run) q.set("sweep", "1");
-  atlasToQuery(q, state.atlas);
   if (state.projector) q.set("big", "1");
   return q.toString();
 }

@@ -107,32 +107,6 @@ class SimulateOut(BaseModel):
     steps: list[dict[str, Any]] = Field(description="per-step summaries")
 
 
-class SweepPointOut(BaseModel):
-    severity_pct: float
-    status: Literal[STATUSES]
-    message: str
-    walking: bool
-    sagittal_gps_deg: float | None
-    effort_abs_impulse_nms: dict[str, float] | None = Field(description="∫|τ| dt per joint and total (N m s)")
-    step_time_s: float | None
-
-
-class ThresholdOut(BaseModel):
-    walkable_up_to_pct: float | None = Field(description="largest severity found walking (None: not even 0 %)")
-    fails_at_pct: float | None = Field(description="smallest severity found not walking (None: walks at max)")
-    tolerance_pct: float
-    monotone: bool = Field(description="whether the listed severities agree with a single threshold")
-    probes: list[SweepPointOut] = Field(description="the bisection's extra evaluations")
-
-
-class SweepOut(BaseModel):
-    input: dict[str, Any]
-    preset: str
-    side: str
-    points: list[SweepPointOut]
-    threshold: ThresholdOut
-
-
 class AtlasAxisRangeOut(BaseModel):
     name: str
     unit: str
@@ -183,3 +157,30 @@ class AtlasOut(BaseModel):
                                                   "gvs_normal_<joint>_deg, effort_<joint>_nms, effort_total_nms")
     boundary: list[dict[str, float]] | None = Field(description="walkable boundary segments {x0, y0, x1, y1} "
                                                                 "once the job has ended")
+
+
+class SweepPointOut(BaseModel):
+    severity_pct: float
+    status: Literal[STATUSES]
+    message: str
+    walking: bool
+    sagittal_gps_deg: float | None
+    effort_abs_impulse_nms: dict[str, float] | None = Field(description="∫|τ| dt per joint and total (N m s)")
+    step_time_s: float | None
+
+
+class ThresholdOut(BaseModel):
+    walkable_up_to_pct: float | None = Field(description="largest severity found walking (None: not even 0 %)")
+    fails_at_pct: float | None = Field(description="smallest severity found not walking (None: walks at max)")
+    tolerance_pct: float
+    monotone: bool = Field(description="whether the listed severities agree with a single threshold")
+    probes: list[SweepPointOut] = Field(description="the bisection's extra evaluations")
+
+
+class SweepOut(BaseModel):
+    input: dict[str, Any]
+    preset: str
+    side: str
+    points: list[SweepPointOut]
+    threshold: ThresholdOut
+

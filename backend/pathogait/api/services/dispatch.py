@@ -52,17 +52,12 @@ async def _analysis_body(pool: WorkerPool, request: AnalysisRequest, data_dir) -
         return encode(timeout_result(request, exc)), False
 
 
-async def cached_analysis(pool: WorkerPool, cache: ResultCache, request: AnalysisRequest, data_dir) -> dict:
-    """The request's analysis (decoded), from (and into) the /api/simulate cache; the caller holds admission."""
+async def _point(pool: WorkerPool, cache: ResultCache, request: AnalysisRequest, data_dir) -> dict:
+    """One sweep point: the summary of the request's analysis, from (and into) the /api/simulate cache."""
     (body, _), _ = await cache.get_or_compute(cache_key("simulate", request.canonical()),
                                               lambda: _analysis_body(pool, request, data_dir),
                                               keep=lambda value: value[1])
-    return json.loads(body)
-
-
-async def _point(pool: WorkerPool, cache: ResultCache, request: AnalysisRequest, data_dir) -> dict:
-    """One sweep point: the summary of the request's analysis."""
-    return sweep.summarise(await cached_analysis(pool, cache, request, data_dir))
+    return sweep.summarise(json.loads(body))
 
 
 async def severity_sweep(pool: WorkerPool, cache: ResultCache, base: AnalysisRequest, severities: list[float],
@@ -88,3 +83,11 @@ def sweep_input(base: AnalysisRequest, severities: list[float]) -> dict:
     canonical = base.canonical()
     del canonical["severity_pct"]
     return {**canonical, "severities": severities}
+
+
+async def cached_analysis(pool: WorkerPool, cache: ResultCache, request: AnalysisRequest, data_dir) -> dict:
+    """The request's analysis (decoded), from (and into) the /api/simulate cache; the caller holds admission."""
+    (body, _), _ = await cache.get_or_compute(cache_key("simulate", request.canonical()),
+                                              lambda: _analysis_body(pool, request, data_dir),
+                                              keep=lambda value: value[1])
+    return json.loads(body)
