@@ -28,6 +28,58 @@ class ErrorOut(BaseModel):
     errors: list[FieldError] = Field(description="the offending fields (empty if none)")
 
 
+class AtlasAxisRangeOut(BaseModel):
+    name: str
+    unit: str
+    description: str
+    lo: float = Field(description="smallest value accepted")
+    hi: float = Field(description="largest value accepted")
+
+
+class AtlasAxisOut(BaseModel):
+    name: str
+    lo: float
+    hi: float
+    n: int
+    unit: str
+    values: list[float]
+
+
+class AtlasCellOut(BaseModel):
+    """One cell (the columns of :data:`pathogait.analysis.atlas.MEASURES`; the two axis values by name)."""
+
+    model_config = ConfigDict(extra="allow")
+    ix: int
+    iy: int
+    status: str = Field(description="simulation status, timeout, or undefined (the analysis is not defined)")
+    walking: bool
+    cause: str | None = Field(description="failure cause (fall-hip, flight, ...), or the undefined field")
+    failure_step: int | None
+    steps: int = Field(description="completed steps")
+    step_time_s: float | None
+    sagittal_gps_deg: float | None = Field(description="sagittal GPS against the human reference (deg)")
+    sagittal_gps_normal_deg: float | None = Field(description="sagittal GPS against the model's normal gait (deg)")
+    min_normal_force_n: float | None = Field(description="smallest normal ground reaction, completed steps (N)")
+    message: str
+
+
+class AtlasOut(BaseModel):
+    id: str
+    state: Literal["running", "done", "cancelled", "timeout", "error"]
+    message: str
+    input: dict[str, Any]
+    x: AtlasAxisOut
+    y: AtlasAxisOut
+    total: int
+    done: int
+    elapsed_s: float
+    since: int
+    cells: list[AtlasCellOut] = Field(description="cells from index since on, in finishing order; also "
+                                                  "gvs_normal_<joint>_deg, effort_<joint>_nms, effort_total_nms")
+    boundary: list[dict[str, float]] | None = Field(description="walkable boundary segments {x0, y0, x1, y1} "
+                                                                "once the job has ended")
+
+
 class HealthOut(BaseModel):
     status: Literal["ok"] = "ok"
     version: str
@@ -105,58 +157,6 @@ class SimulateOut(BaseModel):
     comparison: dict[str, Any] | None = Field(description="against the reference and the model's normal gait")
     effort: dict[str, Any] | None
     steps: list[dict[str, Any]] = Field(description="per-step summaries")
-
-
-class AtlasAxisRangeOut(BaseModel):
-    name: str
-    unit: str
-    description: str
-    lo: float = Field(description="smallest value accepted")
-    hi: float = Field(description="largest value accepted")
-
-
-class AtlasAxisOut(BaseModel):
-    name: str
-    lo: float
-    hi: float
-    n: int
-    unit: str
-    values: list[float]
-
-
-class AtlasCellOut(BaseModel):
-    """One cell (the columns of :data:`pathogait.analysis.atlas.MEASURES`; the two axis values by name)."""
-
-    model_config = ConfigDict(extra="allow")
-    ix: int
-    iy: int
-    status: str = Field(description="simulation status, timeout, or undefined (the analysis is not defined)")
-    walking: bool
-    cause: str | None = Field(description="failure cause (fall-hip, flight, ...), or the undefined field")
-    failure_step: int | None
-    steps: int = Field(description="completed steps")
-    step_time_s: float | None
-    sagittal_gps_deg: float | None = Field(description="sagittal GPS against the human reference (deg)")
-    sagittal_gps_normal_deg: float | None = Field(description="sagittal GPS against the model's normal gait (deg)")
-    min_normal_force_n: float | None = Field(description="smallest normal ground reaction, completed steps (N)")
-    message: str
-
-
-class AtlasOut(BaseModel):
-    id: str
-    state: Literal["running", "done", "cancelled", "timeout", "error"]
-    message: str
-    input: dict[str, Any]
-    x: AtlasAxisOut
-    y: AtlasAxisOut
-    total: int
-    done: int
-    elapsed_s: float
-    since: int
-    cells: list[AtlasCellOut] = Field(description="cells from index since on, in finishing order; also "
-                                                  "gvs_normal_<joint>_deg, effort_<joint>_nms, effort_total_nms")
-    boundary: list[dict[str, float]] | None = Field(description="walkable boundary segments {x0, y0, x1, y1} "
-                                                                "once the job has ended")
 
 
 class SweepPointOut(BaseModel):
