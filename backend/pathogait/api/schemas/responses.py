@@ -183,4 +183,3 @@ class SweepOut(BaseModel):
     side: str
     points: list[SweepPointOut]
     threshold: ThresholdOut
-
