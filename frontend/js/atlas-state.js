@@ -46,6 +46,7 @@ export function atlasFromSearch(search) {
 
 /** A query string (state.js's) with the atlas state added. */
 export function withAtlas(search, atlas) {
+  if (!atlas) return search;  // before the atlas view has read the URL
   const q = new URLSearchParams(search);
   q.set("at_x", formatAxis(atlas.x));
   q.set("at_y", formatAxis(atlas.y));
