@@ -2,6 +2,8 @@
 // URL, wire the controls to the simulation runner and the views.
 
 import { api } from "./api.js";
+import { atlasFromSearch, stateAtCell, withAtlas } from "./atlas-state.js";
+import { AtlasView } from "./atlas.js";
 import { Controls } from "./controls.js";
 import { buildPlotCards, plotTitle } from "./cycle-plots.js";
 import { $ } from "./dom.js";
@@ -26,6 +28,7 @@ const page = {
 let controls;
 let stick;
 let sweep;
+let atlas;
 let busySince = 0;
 let busyTimer = null;
 
@@ -33,7 +36,7 @@ let busyTimer = null;
 window.pathogait = page;
 
 function syncURL() {
-  const search = `?${toSearch(page.state)}`;
+  const search = `?${withAtlas(toSearch(page.state), page.state.atlas)}`;
   if (search !== location.search) history.replaceState(null, "", search);
 }
 
@@ -213,10 +216,32 @@ async function boot() {
   sweep.concurrency = Math.max(1, Math.min(4, health.workers || 2));
   await sweep.draw();
   sweep.bindClicks();
+  atlas = new AtlasView({
+    getState: () => page.state,
+    onOpen: (values) => {
+      const next = stateAtCell(page.state, values);
+      if (!next) return false;
+      page.state = next;
+      controls.write(page.state);
+      onControlChange("simulate", { immediate: true });
+      $("plots").scrollIntoView({ behavior: "smooth" });
+      return true;
+    },
+    onInputs: () => {
+      page.state = { ...page.state, atlas: atlas.inputs() };
+      onControlChange("url", { immediate: true });
+    },
+  });
+  page.state = { ...page.state, atlas: atlasFromSearch(location.search) };
+  await atlas.setAxes(page.state.preset);
+  atlas.setInputs(page.state.atlas);
+  await atlas.draw();
+  atlas.bindClicks();
   syncURL();
   await renderEmpty(page.state, page.presets, "Simulating…", await refsOf(page.state));
   runner.schedule(page.state, { immediate: true });
   if (page.state.sweep.run) sweep.run();
+  if (page.state.atlas.run) atlas.run();
 }
 
 boot();

@@ -84,3 +84,11 @@ def sweep_input(base: AnalysisRequest, severities: list[float]) -> dict:
     canonical = base.canonical()
     del canonical["severity_pct"]
     return {**canonical, "severities": severities}
+
+
+async def cached_analysis(pool: WorkerPool, cache: ResultCache, request: AnalysisRequest, data_dir) -> dict:
+    """The request's analysis (decoded), from (and into) the /api/simulate cache; the caller holds admission."""
+    (body, _), _ = await cache.get_or_compute(cache_key("simulate", request.canonical()),
+                                              lambda: _analysis_body(pool, request, data_dir),
+                                              keep=lambda value: value[1])
+    return json.loads(body)
