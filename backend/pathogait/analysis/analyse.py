@@ -12,6 +12,7 @@ import numpy as np
 from pathogait.analysis.normal import normal_cycles, normal_walk
 from pathogait.analysis.request import AnalysisRequest
 from pathogait.analysis.serialise import cycle_curves, norms_block, phase_list, simulation_summary
+from pathogait.analysis.timeline import failure_timeline, ground_reaction
 from pathogait.clinical.cycle import ANGLES, MOMENTS, PERCENT, LegCycle, both_legs
 from pathogait.clinical.effort import effort
 from pathogait.clinical.norms import load_norms
@@ -74,6 +75,7 @@ def analyse(request: AnalysisRequest, data_dir=None, params: BipedParameters = B
         "cycle": None, "cycle_note": None, "phases": None, "spatiotemporal": None, "effort": None,
         "comparison": None, "stick_figure": None,
         "reference_curves": norms_block(request.reference, data_dir, request.hip, params.total_mass_kg),
+        "ground_reaction": ground_reaction(result), "timeline": failure_timeline(result, side, params),
     }
     try:
         legs = both_legs(result, side)

@@ -75,8 +75,9 @@ def _step_samples(result: SimulationResult, k: int):
     return tr.t[m] - tr.t[m][0], tr.q[m], tr.dq[m], tr.torque_applied[m]
 
 
-def _leg_signals(q, dq, torque, role: str) -> tuple[dict, dict, dict]:
-    """Clinical angle (deg), moment (N m) and extension rate (rad/s) per joint of one leg in one step."""
+def leg_signals(q, dq, torque, role: str) -> tuple[dict, dict, dict]:
+    """Clinical angle (deg), moment (N m) and extension rate (rad/s) per joint of one leg in one step, the leg
+    in ``role`` ("stance" or "swing"); ``q``, ``dq`` (n, 5), ``torque`` (n, 5) applied torques."""
     angle, moment, rate = {}, {}, {}
     for joint in ("hip", "knee", "ankle"):
         r, a, index = _JOINT_MAP[(role, joint)]
@@ -95,7 +96,7 @@ def leg_cycle(result: SimulationResult, side: str, fine_points: int = 1001,
     parts = []
     for k, role in ((k_stance, "stance"), (k_swing, "swing")):
         t, q, dq, torque = _step_samples(result, k)
-        parts.append((t, q, dq, _leg_signals(q, dq, torque, role)))
+        parts.append((t, q, dq, leg_signals(q, dq, torque, role)))
     stance_s, swing_s = parts[0][0][-1], parts[1][0][-1]
     duration = stance_s + swing_s
     pct_t, fine_t = PERCENT / 100 * duration, np.linspace(0.0, duration, fine_points)
