@@ -8,15 +8,21 @@ const CONDITION = { very_slow: "very slow", slow: "slow", free: "free speed", fa
 
 export class Controls {
   /**
-   * @param {(what: "simulate"|"view", options: {immediate: boolean}) => void} onChange
+   * @param {(what: "simulate"|"view"|"invalid", options: {immediate: boolean}) => void} onChange
+   * @param {(joint, action, side) => number|null} capFor  a torque cap that changes nothing yet (N·m)
    */
-  constructor(onChange) {
+  constructor(onChange, capFor) {
     this.onChange = onChange;
     this.presets = new Map();
     this.references = new Map();
-    this.custom = new CustomEditor(() => onChange("simulate", { immediate: true }));
+    this.custom = new CustomEditor(() => this.simulate(true), capFor);
     this.buildGaitInputs();
     this.bind();
+  }
+
+  /** Ask for a simulation if every input is valid; otherwise say which are not and send nothing. */
+  simulate(immediate) {
+    this.onChange(this.valid() ? "simulate" : "invalid", { immediate });
   }
 
   buildGaitInputs() {
@@ -26,7 +32,7 @@ export class Controls {
   }
 
   bind() {
-    const simulate = (immediate) => () => this.valid() && this.onChange("simulate", { immediate });
+    const simulate = (immediate) => () => this.simulate(immediate);
     $("preset").addEventListener("change", () => {
       const preset = this.presets.get($("preset").value);
       if (preset) $("severity").value = String(Math.min(preset.default_severity_pct ?? 100, preset.max_severity_pct));
@@ -56,24 +62,29 @@ export class Controls {
     fill($("reference"), groups.map((g) => group(g, g === "children" ? "Children, by walking speed" : "Adults")));
   }
 
+  /** Whether every number input is in range; each one that is not is named in the form's message. */
   valid() {
     const inputs = [...document.querySelectorAll("#controls input[type=number]")];
-    let ok = true;
+    const problems = [];
     for (const input of inputs) {
       const good = input.checkValidity() && input.value !== "";
       input.setAttribute("aria-invalid", String(!good));
-      ok &&= good;
+      if (good) continue;
+      const label = (input.labels?.[0]?.textContent || input.getAttribute("aria-label") || input.id).trim();
+      const range = `between ${input.min} and ${input.max}`;
+      problems.push(`${label} must be ${input.value === "" ? "given, " : ""}${range}`);
     }
-    $("form-error").textContent = ok ? "" : "Some inputs are out of range: fix the fields marked in red.";
-    return ok;
+    $("form-error").textContent = problems.length ? `Out of range, not simulated: ${problems.join("; ")}.` : "";
+    return !problems.length;
   }
 
   showSeverity() {
     const preset = this.presets.get($("preset").value);
     const value = Number($("severity").value);
-    $("severity-out").textContent = `${value} %`;
-    $("severity").setAttribute("aria-valuetext", `${value} percent${value === 100 ? ", the paper's case" : ""}`);
     const normal = !preset || preset.name === "normal";
+    $("severity-out").textContent = normal ? "not used" : `${value} %`;
+    $("severity").setAttribute("aria-valuetext", normal ? "not used for the normal gait"
+      : `${value} percent${value === 100 ? ", the paper's case" : ""}`);
     $("severity").disabled = normal;
     $("severity-note").textContent = normal ? "No severity for the normal gait."
       : `0 % = normal, 100 % = the paper's case, up to ${Math.floor(preset.max_severity_pct)} % (total loss).`;

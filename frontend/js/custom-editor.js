@@ -14,15 +14,27 @@ function select(name, options, value, label) {
 const asOptions = (list) => Object.fromEntries(list.map((v) => [v, v]));
 
 export class CustomEditor {
-  /** @param {(rows) => void} onChange  called with the valid modifiers after an edit */
-  constructor(onChange) {
+  /**
+   * @param {() => void} onChange  called after every edit (the form validates)
+   * @param {(joint, action, side) => number|null} capFor  a torque cap that changes nothing yet (N·m)
+   */
+  constructor(onChange, capFor) {
     this.list = $("custom-list");
     this.onChange = onChange;
+    this.capFor = capFor;
     $("custom-add").addEventListener("click", () => {
-      this.set([...this.get(), { joint: "hip", action: "extensor", side: "right", kind: "strength", value: 0.5 }]);
+      // a new modifier starts neutral (all strength kept): the user then weakens what they mean to
+      this.set([...this.get(), { joint: "hip", action: "extensor", side: "right", kind: "strength", value: 1 }]);
       this.list.lastElementChild?.querySelector("select")?.focus();
-      this.onChange(this.get());
+      this.onChange();
     });
+  }
+
+  /** A value that leaves the muscle as it is: all strength kept, or a cap at its normal-gait peak. */
+  neutral(kind, joint, action, side) {
+    if (kind === "strength") return "1";
+    const cap = this.capFor(joint, action, side);
+    return cap === null ? "" : String(cap);
   }
 
   row(m, index) {
@@ -33,7 +45,13 @@ export class CustomEditor {
       "aria-label": `Modifier ${n} value`, required: true,
     });
     const remove = el("button", { type: "button", class: "small", "aria-label": `Remove modifier ${n}`,
-      onclick: () => { this.set(this.get().filter((_, i) => i !== index)); this.onChange(this.get()); } }, "✕");
+      onclick: () => {
+        this.set(this.get().filter((_, i) => i !== index));
+        // keep the focus here: the row now in this place, else the one before, else the Add button
+        const rows = this.list.querySelectorAll(".custom-row button");
+        (rows[index] || rows[index - 1] || $("custom-add")).focus();
+        this.onChange();
+      } }, "✕");
     const row = el("div", { class: "custom-row", role: "group", "aria-label": `Modifier ${n}` },
       select("joint", asOptions(JOINTS), m.joint, `Modifier ${n} joint`),
       select("action", asOptions(ACTIONS), m.action, `Modifier ${n} muscle action`),
@@ -45,8 +63,10 @@ export class CustomEditor {
         const strength = event.target.value === "strength";
         value.max = strength ? "1" : "1000";
         value.step = strength ? "0.05" : "1";
+        const m = this.get()[index];
+        value.value = this.neutral(m.kind, m.joint, m.action, m.side);
       }
-      if (this.valid()) this.onChange(this.get());
+      this.onChange();
     });
     return row;
   }
@@ -57,14 +77,6 @@ export class CustomEditor {
       const field = (name) => row.querySelector(`[data-field="${name}"]`);
       return { joint: field("joint").value, action: field("action").value, side: field("side").value,
         kind: field("kind").value, value: Number(field("value").value) };
-    });
-  }
-
-  valid() {
-    return [...this.list.querySelectorAll("input")].every((input) => {
-      const ok = input.checkValidity() && input.value !== "";
-      input.setAttribute("aria-invalid", String(!ok));
-      return ok;
     });
   }
 

@@ -1,7 +1,9 @@
 // Bootstrap: load presets and references, restore the state from the URL, wire the controls to the
 // simulation runner and the views.
 
+import { renderAbout } from "./about.js";
 import { api } from "./api.js";
+import { renderGroundReaction } from "./contact.js";
 import { Controls } from "./controls.js";
 import { buildPlotCards, plotTitle } from "./cycle-plots.js";
 import { $ } from "./dom.js";
@@ -9,7 +11,9 @@ import { downloadCSV, downloadJSON, downloadPNG } from "./downloads.js";
 import { resizeAll } from "./plot-base.js";
 import { LatestRunner } from "./latest.js";
 import { referenceCurves } from "./reference.js";
-import { fromSearch, normalBody, simulateBody, toSearch } from "./state.js";
+import { fromSearch, normalBody, simulateBody, simulationKey, toSearch } from "./state.js";
+import { markOutdated } from "./stale.js";
+import { watchOverflow } from "./scroll-hint.js";
 import { renderError } from "./status.js";
 import { StickFigure } from "./stick-figure.js";
 import { SweepView } from "./sweep-view.js";
@@ -18,6 +22,7 @@ import { renderEmpty, renderResult, traceLabels } from "./view.js";
 const page = {
   state: fromSearch(location.search),
   result: null,
+  shown: null, // {key, label} of the result drawn: its simulation inputs and its name
   presets: new Map(),
   normals: new Map(), // normalBody JSON → cycle legs of the model's normal gait
   timings: [], // ms from a request (e.g. slider release) to the plots drawn
@@ -31,9 +36,14 @@ let busyTimer = null;
 // For tests and the curious: the state, the last result and the measured timings.
 window.pathogait = page;
 
-function syncURL() {
+let restoring = false; // a Back/Forward navigation is being applied: no new history entries
+
+/** The URL follows the state; a deliberate change (`push`) is a history entry of its own, so Back undoes it. */
+function syncURL(push = false) {
   const search = `?${toSearch(page.state)}`;
-  if (search !== location.search) history.replaceState(null, "", search);
+  if (search === location.search || restoring) return;
+  if (push) history.pushState(null, "", search);
+  else history.replaceState(null, "", search);
 }
 
 function setBusy(busy) {
@@ -75,6 +85,8 @@ const refsOf = (state) => referenceCurves(state.reference, state.hip).catch(() =
 async function show(result, state, info) {
   const receivedAt = performance.now();
   page.result = result;
+  page.shown = { key: simulationKey(state), label: traceLabels(state, page.presets).pathological };
+  markOutdated(null);
   rememberNormal(state, result);
   const normal = result.cycle ? null : normalOf(state);
   const refs = result.reference_curves ? null : await refsOf(state);
@@ -87,6 +99,36 @@ async function show(result, state, info) {
   document.body.dataset.renders = String(Number(document.body.dataset.renders) + 1);
   document.body.dataset.lastMs = ms.toFixed(0);
   if (!result.cycle && normal === undefined) fillInNormal(result, state);
+  drawGroundReaction();
+  refreshAbout();
+}
+
+/** The normal reaction plot, when asked for (it follows the result shown). */
+function drawGroundReaction() {
+  const on = $("show-grf").checked;
+  $("grf-card").hidden = !on;
+  if (on && page.result) renderGroundReaction($("plot-grf"), page.result);
+}
+
+/** The model's normal gait for the page's inputs (a server-cached analysis), or the result itself. */
+async function normalAnalysis(state) {
+  if (page.result && state.preset === "normal" && !state.custom.length) return page.result;
+  const key = JSON.stringify(normalBody(state));
+  if (page.normalAnalysis?.key !== key) page.normalAnalysis = { key, result: await api.simulate(normalBody(state)) };
+  return page.normalAnalysis.result;
+}
+
+/** Fill "About the model" with the numbers of the normal gait, when it is open. */
+async function refreshAbout() {
+  if (!$("about").open) return;
+  const state = page.state;
+  let normal = null;
+  try {
+    normal = await normalAnalysis(state);
+  } catch {
+    // the panel then says that its numbers are not available
+  }
+  if (page.state === state) renderAbout($("about-body"), normal);
 }
 
 /** Fetch the normal gait in the background and redraw if the result is still the one shown. */
@@ -105,26 +147,75 @@ const runner = new LatestRunner({
   run: (state, signal) => api.simulate(simulateBody(state), signal),
   onResult: (result, state, info) => show(result, state, info),
   onError: (error) => {
-    renderError($("status"), error);
-    if (error.field) markField(error.field);
+    const node = error.field ? fieldControl(error.field) : null;
+    node?.setAttribute("aria-invalid", "true");
+    renderError($("status"), error, node ? controlLabel(node) : null);
+    markOutdated("the current inputs could not be simulated (see the message above)", page.shown?.label);
   },
   onBusy: setBusy,
 });
 
-/** Point at the input an API error names (gait.speed → #gait-speed, pathology.severity → #severity). */
-function markField(field) {
-  const id = field.startsWith("gait.") ? `gait-${field.slice(5)}` : field.split(".").pop();
-  const node = $(id) || (field === "max_steps" ? $("max-steps") : null);
-  node?.setAttribute("aria-invalid", "true");
+/** The page's input an API error names (gait.speed → #gait-speed, pathology.custom.0.strength → the first
+ * modifier's value), or null when the field is none of the page's inputs. */
+function fieldControl(field) {
+  const parts = field.split(".");
+  if (parts[0] === "gait") return $(`gait-${parts[1]}`);
+  if (parts[0] === "pathology" && parts[1] === "custom" && parts.length > 2) {
+    return document.querySelectorAll(".custom-row [data-field=value]")[Number(parts[2])] || null;
+  }
+  if (parts[0] === "pathology") return $(parts[1] || "") || null;
+  if (parts[0] === "model") return $(`model-${parts.at(-1)}`);
+  return { max_steps: $("max-steps"), reference: $("reference"), hip: $("hip") }[field] || null;
 }
 
-/** An input changed: "simulate" (a new request), "view" (redraw the result shown) or "url" (state only). */
+function controlLabel(node) {
+  return (node.labels?.[0]?.textContent || node.getAttribute("aria-label") || node.id).trim();
+}
+
+/**
+ * An input changed: "simulate" (a new request), "view" (redraw the result shown), "url" (state only) or
+ * "invalid" (a field out of range: nothing sent, the result shown is outdated). `immediate` marks a
+ * deliberate change (a select, a slider release), which gets its own history entry.
+ */
 function onControlChange(what, { immediate }) {
+  if (what === "invalid") {
+    if (page.shown) markOutdated("the current inputs have a field out of range and were not simulated", page.shown.label);
+    return;
+  }
   page.state = { ...controls.read(page.state), sweep: sweep.inputs() };
   sweep.setMax(page.presets.get(page.state.preset)?.max_severity_pct ?? 100);
-  syncURL();
+  sweep.follow(page.state);
+  page.state = { ...page.state, sweep: sweep.inputs() };
+  if (immediate) syncURL(true);
   if (what === "simulate") runner.schedule(page.state, { immediate });
   else if (what === "view" && page.result) redraw();
+}
+
+/** A torque cap (N·m) that changes nothing yet: the largest moment of that muscle group in the model's normal
+ * gait shown (moments are extensor-positive), rounded up; null without a normal gait cycle. */
+function neutralCap(joint, action, side) {
+  const normal = page.result?.cycle?.normal?.[side] || normalOf(page.state)?.[side];
+  const moment = normal?.[`${joint}_moment_nm`];
+  if (!moment) return null;
+  const sign = action === "extensor" ? 1 : -1;
+  return Math.ceil(Math.max(0, ...moment.map((m) => sign * m)));
+}
+
+/** Back or Forward: show the state of that history entry. */
+function onPopState() {
+  restoring = true;
+  try {
+    page.state = fromSearch(location.search);
+    controls.write(page.state);
+    page.state = { ...controls.read(page.state), sweep: page.state.sweep };
+    sweep.setInputs(page.state.sweep, page.presets.get(page.state.preset)?.max_severity_pct ?? 100);
+    sweep.follow(page.state);
+    applyProjector();
+  } finally {
+    restoring = false;
+  }
+  if (page.shown?.key !== simulationKey(page.state)) runner.schedule(page.state, { immediate: true });
+  else if (page.result) redraw();
 }
 
 /** Redraw the result shown (a display-only input changed). */
@@ -138,7 +229,12 @@ function bindButtons() {
   $("cancel").addEventListener("click", () => {
     runner.cancel();
     $("busy-text").textContent = page.result ? "Cancelled: the previous result is shown" : "Cancelled";
+    if (page.shown && page.shown.key !== simulationKey(page.state)) {
+      markOutdated("the simulation of the current inputs was cancelled", page.shown.label);
+    }
   });
+  $("show-grf").addEventListener("change", drawGroundReaction);
+  $("about").addEventListener("toggle", refreshAbout);
   $("download-json").addEventListener("click", () => page.result && downloadJSON(page.state, page.result));
   $("download-csv").addEventListener("click", () => downloadCSV(page.state).catch((e) => renderError($("status"), e)));
   $("copy-link").addEventListener("click", async () => {
@@ -153,7 +249,7 @@ function bindButtons() {
   $("projector").addEventListener("click", () => {
     page.state = { ...page.state, projector: !page.state.projector };
     applyProjector();
-    syncURL();
+    syncURL(true);
     onControlChange("view", { immediate: true });
     sweep.draw();
     requestAnimationFrame(resizeAll);
@@ -164,6 +260,11 @@ function bindButtons() {
   $("png-sweep-gps").addEventListener("click", () => png($("plot-sweep-gps"), "Sagittal GPS vs severity", "sweep_gps"));
   $("png-sweep-effort").addEventListener("click", () =>
     png($("plot-sweep-effort"), "Control effort vs severity", "sweep_effort"));
+  $("png-sweep-gvs").addEventListener("click", () =>
+    png($("plot-sweep-gvs"), "GVS vs the model's normal gait, by severity", "sweep_gvs"));
+  $("png-sweep-change").addEventListener("click", () =>
+    png($("plot-sweep-change"), "Effort change from the model's normal gait, by severity", "sweep_effort_change"));
+  $("png-grf").addEventListener("click", () => png($("plot-grf"), "Normal ground reaction on the stance foot", "grf"));
   return (spec) => png($(`plot-${spec.id}`), plotTitle(spec, page.state), spec.id);
 }
 
@@ -174,13 +275,12 @@ function applyProjector() {
 
 async function boot() {
   buildPlotCards(bindButtons());
-  controls = new Controls(onControlChange);
+  controls = new Controls(onControlChange, neutralCap);
   stick = new StickFigure();
   sweep = new SweepView({
     getState: () => page.state,
-    onOpen: (severity) => {
-      page.state = { ...page.state, severity };
-      controls.write(page.state);
+    onOpen: (state) => {
+      controls.write({ ...page.state, severity: state.severity, custom: state.custom });
       onControlChange("simulate", { immediate: true });
       $("plots").scrollIntoView({ behavior: "smooth" });
     },
@@ -207,6 +307,8 @@ async function boot() {
   await sweep.draw();
   sweep.bindClicks();
   syncURL();
+  window.addEventListener("popstate", onPopState);
+  watchOverflow(document.querySelectorAll(".card"));
   await renderEmpty(page.state, page.presets, "Simulating…", await refsOf(page.state));
   runner.schedule(page.state, { immediate: true });
   if (page.state.sweep.run) sweep.run();

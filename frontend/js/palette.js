@@ -21,8 +21,9 @@ export const STYLE = {
   humanToeOff: { color: "#555555", width: 1.5, dash: "dot" },
 };
 
-/** Physical legs in the stick figure. */
-export const LEG_COLOUR = { right: OKABE_ITO.blue, left: OKABE_ITO.orange };
+/** Physical legs in the stick figure: colours no plot uses for a series (blue is the normal gait,
+ * vermillion/orange the simulated one). */
+export const LEG_COLOUR = { right: OKABE_ITO.green, left: OKABE_ITO.black };
 
 /** Diverging scale for deviations (blue below the reference, vermillion above), white at zero. */
 export const DIVERGING = [

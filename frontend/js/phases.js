@@ -49,11 +49,13 @@ export function phaseDecorations(phases, toeOffs) {
     type: "rect", xref: "x", yref: "paper", x0: p.start_pct, x1: p.end_pct, y0: 0, y1: 1, layer: "below",
     fillcolor: i % 2 ? "rgba(0, 0, 0, 0.055)" : "rgba(0, 0, 0, 0)", line: { width: 0 },
   }));
-  // A phase too short for its label (IC, ~2 %) is labelled just left of its start, in the margin.
-  const annotations = phases.map((p) => {
+  // A phase too short for its label (IC, ~2 %) is labelled just left of its start, in the margin; every
+  // other label sits one row higher, so that neighbours never run together on a narrow plot.
+  const annotations = phases.map((p, i) => {
     const narrow = p.end_pct - p.start_pct < 4;
     return {
       xref: "x", yref: "paper", x: narrow ? p.start_pct : (p.start_pct + p.end_pct) / 2, y: 1,
+      yshift: i % 2 ? plotFontSize() : 0,
       xanchor: narrow ? "right" : "center", yanchor: "bottom", showarrow: false, text: p.name,
       font: { size: plotFontSize() - 2, color: "#333333" }, hovertext: PHASE_NAMES[p.name] || p.name, name: "phase-label",
     };

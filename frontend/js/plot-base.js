@@ -2,18 +2,21 @@
 
 import { STYLE, plotFontSize } from "./palette.js";
 
+/** No mode bar: the page has one PNG path (the PNG button: title and legend included), nothing goes to a
+ * cloud, and no toolbar buttons crowd the keyboard order. Drag to zoom, double-click to reset. */
 export const PLOT_CONFIG = {
+  displayModeBar: false,
   displaylogo: false,
+  showSendToCloud: false,
+  doubleClick: "reset",
   responsive: true,
-  modeBarButtonsToRemove: ["lasso2d", "select2d", "autoScale2d"],
-  toImageButtonOptions: { format: "png", scale: 2 },
 };
 
 /** Layout of a plot over the gait cycle (0–100 %). */
 export function cycleLayout(yTitle, extra = {}) {
   const size = plotFontSize();
   return {
-    margin: { l: 58, r: 12, t: 26, b: 44 },
+    margin: { l: 58, r: 12, t: 26 + size, b: 44 }, // two rows of phase labels above the plot
     font: { family: "system-ui, -apple-system, 'Segoe UI', Roboto, sans-serif", size, color: "#222222" },
     xaxis: { title: { text: "% gait cycle" }, range: [0, 100], dtick: 20, zeroline: false, fixedrange: false,
       showgrid: true, gridcolor: "#E6E6E6" },

@@ -42,19 +42,26 @@ export function describeStatus(result) {
   return { tone: "fail", headline: status, detail: result.message };
 }
 
-/** Show a result's status in `node`. */
-export function renderStatus(node, result) {
+/** Show a result's status in `node`, with `contact` (a sentence on the ground contact) beside it. */
+export function renderStatus(node, result, contact = null) {
   const { tone, headline, detail } = describeStatus(result);
   node.className = `status-banner tone-${tone}`;
   node.dataset.status = result.status;
   const note = result.cycle_note ? el("p", { class: "cycle-note" }, `Gait cycle: ${result.cycle_note}.`) : null;
-  fill(node, el("p", { class: "headline", id: "status-headline" }, headline), el("p", {}, detail), note);
+  const ground = contact ? el("p", { class: "contact-note", id: "contact-note" }, contact) : null;
+  fill(node, el("p", { class: "headline", id: "status-headline" }, headline), ground, el("p", {}, detail), note);
 }
 
-/** Show an API or network error in `node`. */
-export function renderError(node, error) {
+/**
+ * Show an API or network error in `node` in words. `label` names the page's input the error points at
+ * (null if it points at none): the server's field path is replaced by it, or dropped.
+ */
+export function renderError(node, error, label = null) {
   node.className = "status-banner tone-error";
   node.dataset.status = "error";
-  const what = error.status === 422 ? "The server rejected an input" : "Could not simulate";
-  fill(node, el("p", { class: "headline", id: "status-headline" }, what), el("p", {}, error.message || String(error)));
+  const what = error.status === 422 ? "These inputs cannot be simulated" : "Could not simulate";
+  const text = error.message || String(error);
+  const reason = error.field && text.startsWith(`${error.field}: `) ? text.slice(error.field.length + 2) : text;
+  const detail = label ? `${label}: ${reason}` : reason[0].toUpperCase() + reason.slice(1);
+  fill(node, el("p", { class: "headline", id: "status-headline" }, what), el("p", { id: "status-detail" }, detail));
 }

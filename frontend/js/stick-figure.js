@@ -1,8 +1,12 @@
-// Stick-figure animation of the biped over the simulated cycle: play/pause, scrub, the phase named.
+// Stick-figure animation of the biped over the simulated cycle (or, for a failed walk, over time up to the
+// failure): play/pause, scrub, the phase or the time named.
 
 import { $ } from "./dom.js";
 import { LEG_COLOUR } from "./palette.js";
 import { PHASE_NAMES, phaseAt } from "./phases.js";
+
+/** Rancho phases of a leg in stance (the rest are swing). */
+const STANCE_PHASES = ["IC", "LR", "MSt", "TSt", "PSw"];
 
 const SVG = "http://www.w3.org/2000/svg";
 
@@ -27,15 +31,30 @@ export class StickFigure {
     this.scrub.addEventListener("input", () => { this.pause(); this.seek(Number(this.scrub.value)); });
   }
 
-  /** New data: the result's stick_figure, the phases to name and the stride time (s); null clears. */
-  setData(stick, phases, strideTime) {
-    this.data = stick ? { stick, phases, strideTime: strideTime || 1.2 } : null;
+  /**
+   * New data: the result's stick_figure over the cycle, the phases to name, the stride time (s) and the
+   * cycle's leg ({side, toeOffPct, timing}) so the caption can say when human phase timing and the model's
+   * own stance disagree; null clears.
+   */
+  setData(stick, phases, strideTime, leg = {}) {
+    this.data = stick ? { stick, phases, strideTime: strideTime || 1.2, leg } : null;
+    this.show(stick, "No gait cycle to animate.");
+  }
+
+  /** A failed walk's timeline (analysis/timeline.py): the biped over time up to the failure. */
+  setTimeline(timeline) {
+    const stick = { percent: timeline.time_s, stance_side: timeline.stance_side, points: timeline.points };
+    this.data = { stick, timeline, strideTime: timeline.time_s.at(-1) || 1 };
+    this.show(stick, "Nothing simulated to animate.");
+  }
+
+  show(stick, emptyText) {
     this.playButton.disabled = !stick;
     this.scrub.disabled = !stick;
     if (!stick) {
       this.pause();
       this.svg.replaceChildren();
-      this.caption.textContent = "No gait cycle to animate.";
+      this.caption.textContent = emptyText;
       return;
     }
     this.buildScene(stick);
@@ -58,9 +77,10 @@ export class StickFigure {
       stance: svgEl("polyline", { class: "leg" }),
       swing: svgEl("polyline", { class: "leg" }),
       joints: ["stance_knee", "hip", "swing_knee"].map(() => svgEl("circle", { r: 0.025, class: "joint" })),
+      failure: svgEl("circle", { r: 0.06, class: "failure-mark" }),
     };
-    const { ground, trail: t, torso, stance, swing, joints } = this.parts;
-    this.svg.replaceChildren(ground, t, swing, torso, stance, ...joints);
+    const { ground, trail: t, torso, stance, swing, joints, failure } = this.parts;
+    this.svg.replaceChildren(ground, t, swing, torso, stance, ...joints, failure);
   }
 
   seek(percent) {
@@ -83,12 +103,49 @@ export class StickFigure {
       joints[k].setAttribute("cx", cx);
       joints[k].setAttribute("cy", cy);
     });
-    const phase = phaseAt(phases, this.percent);
     this.scrub.value = String(Math.round(this.percent));
-    this.scrub.setAttribute("aria-valuetext", `${Math.round(this.percent)} % — ${PHASE_NAMES[phase.name]}`);
+    const last = i === stick.percent.length - 1;
+    this.parts.failure.setAttribute("visibility", this.data.timeline && last ? "visible" : "hidden");
+    if (this.data.timeline) {
+      const [cx, cy] = p("hip");
+      this.parts.failure.setAttribute("cx", cx);
+      this.parts.failure.setAttribute("cy", cy);
+      this.describeTime(i, stanceSide, last);
+    } else {
+      this.describePhase(phases, stanceSide);
+    }
+  }
+
+  /** The caption of a cycle frame: the phase at the chosen timing, and the model's own stance or swing. */
+  describePhase(phases, stanceSide) {
+    const { side, toeOffPct, timing } = this.data.leg;
+    const phase = phaseAt(phases, this.percent);
+    const pct = Math.round(this.percent);
+    let mismatch = "";
+    if (side && timing === "standard") {
+      const phaseSaysStance = STANCE_PHASES.includes(phase.name);
+      const legInStance = stanceSide === side;
+      if (phaseSaysStance !== legInStance) {
+        mismatch = ` at human timing, but the model's ${side} leg is in ${legInStance ? "stance" : "swing"} `
+          + `(its toe-off: ${Math.round(toeOffPct)} %)`;
+      }
+    }
+    this.scrub.setAttribute("aria-valuetext", `${pct} % — ${PHASE_NAMES[phase.name]}`);
     this.caption.dataset.phase = phase.name;
-    this.caption.textContent = `${Math.round(this.percent)} % of the cycle — ${phase.name} `
-      + `(${PHASE_NAMES[phase.name]}); ${stanceSide} leg in stance`;
+    this.caption.textContent = `${pct} % of the cycle — ${phase.name} (${PHASE_NAMES[phase.name]})${mismatch}; `
+      + `${stanceSide} leg in stance`;
+  }
+
+  /** The caption of a failed walk's frame: time, step, the leg in stance, and the failure at the end. */
+  describeTime(i, stanceSide, last) {
+    const { timeline } = this.data;
+    const t = timeline.time_s[i];
+    const end = timeline.failure_time_s;
+    this.caption.dataset.phase = "";
+    const text = `t = ${t.toFixed(2)} s, step ${timeline.step[i]}, ${stanceSide} leg in stance`
+      + (last ? ` — the moment of failure (t = ${end.toFixed(2)} s)` : ` (fails at t = ${end.toFixed(2)} s)`);
+    this.scrub.setAttribute("aria-valuetext", text);
+    this.caption.textContent = text;
   }
 
   play() {
@@ -101,6 +158,11 @@ export class StickFigure {
       const speed = Number(this.speed.value) || 1;
       const advance = ((now - last) / 1000) * speed / this.data.strideTime * 100;
       last = now;
+      if (this.data.timeline && this.percent + advance >= 100) { // a failure plays once, to its end
+        this.seek(100);
+        this.pause();
+        return;
+      }
       this.seek((this.percent + advance) % 100);
       this.frame = requestAnimationFrame(tick);
     };

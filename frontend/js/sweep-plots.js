@@ -1,4 +1,5 @@
-// Plots of a severity sweep: sagittal GPS and control effort against severity, the walkable threshold marked.
+// Plots of a severity sweep: sagittal GPS, GVS against the model's normal gait, control effort and its change
+// against severity, the walkable threshold marked.
 
 import { OKABE_ITO, STYLE, plotFontSize } from "./palette.js";
 import { draw, noteAnnotation } from "./plot-base.js";
@@ -57,12 +58,32 @@ function walkingXY(points, value) {
   return { x: ok.map((p) => p.severity_pct), y: ok.map(value) };
 }
 
-export function renderSweepPlots(gpsNode, effortNode, points, threshold, maxSeverity) {
+/** Lines of `value(point)[key]` per series (walking points only). */
+function seriesTraces(points, value, metaPrefix, unit, series = EFFORT_SERIES) {
+  return series.map(([key, name, color, dash]) => ({
+    type: "scatter", mode: "lines+markers", name, meta: `${metaPrefix}-${key}`,
+    ...walkingXY(points, (p) => value(p)?.[key] ?? null),
+    line: { color, width: key === "total" ? 2.5 : 1.8, dash }, marker: { size: 6, color },
+    hovertemplate: `${name}: %{y:.1f}${unit} at %{x:.0f} %<extra></extra>`,
+  }));
+}
+
+/**
+ * The four sweep plots in `nodes` {gps, gvs, effort, change}: GPS against humans (which the model's own
+ * normal-gait difference dominates), GVS per joint against the model's normal gait, ∫|τ|dt, and its change
+ * from the normal gait; the threshold marked on each.
+ */
+export function renderSweepPlots(nodes, points, threshold, maxSeverity) {
   const sorted = [...points].sort((a, b) => a.severity_pct - b.severity_pct);
-  const gpsLayout = layout("sagittal GPS (°)", threshold, maxSeverity);
-  const effortLayout = layout("∫|τ|dt over the cycle (N·m·s)", threshold, maxSeverity);
+  const layouts = {
+    gps: layout("sagittal GPS vs humans (°)", threshold, maxSeverity),
+    gvs: layout("GVS vs model normal (°)", threshold, maxSeverity),
+    effort: layout("∫|τ|dt over the cycle (N·m·s)", threshold, maxSeverity),
+    change: layout("∫|τ|dt vs model normal (%)", threshold, maxSeverity),
+  };
+  layouts.change.yaxis.rangemode = "normal";
   if (!sorted.length) {
-    for (const l of [gpsLayout, effortLayout]) l.annotations.push(noteAnnotation("run a sweep to fill this plot"));
+    for (const l of Object.values(layouts)) l.annotations.push(noteAnnotation("run a sweep to fill this plot"));
   }
   const gps = {
     type: "scatter", mode: "lines+markers", name: "sagittal GPS (walking)", meta: "gps",
@@ -70,14 +91,14 @@ export function renderSweepPlots(gpsNode, effortNode, points, threshold, maxSeve
     line: { color: STYLE.pathological.color, width: 2.5 }, marker: { size: 8 },
     hovertemplate: "%{x:.0f} %: GPS %{y:.1f}°<extra></extra>",
   };
-  const effort = EFFORT_SERIES.map(([key, name, color, dash]) => ({
-    type: "scatter", mode: "lines+markers", name, meta: `effort-${key}`,
-    ...walkingXY(sorted, (p) => p.effort_abs_impulse_nms?.[key] ?? null),
-    line: { color, width: key === "total" ? 2.5 : 1.8, dash }, marker: { size: 6, color },
-    hovertemplate: `${name}: %{y:.1f} N·m·s at %{x:.0f} %<extra></extra>`,
-  }));
+  const failed = failureTrace(sorted);
   return Promise.all([
-    draw(gpsNode, [gps, failureTrace(sorted)], gpsLayout),
-    draw(effortNode, [...effort, failureTrace(sorted)], effortLayout),
+    draw(nodes.gps, [gps, failed], layouts.gps),
+    draw(nodes.gvs, [...seriesTraces(sorted, (p) => p.gvs_normal_deg, "gvs", "°", EFFORT_SERIES.slice(1)), failed],
+      layouts.gvs),
+    draw(nodes.effort, [...seriesTraces(sorted, (p) => p.effort_abs_impulse_nms, "effort", " N·m·s"), failed],
+      layouts.effort),
+    draw(nodes.change, [...seriesTraces(sorted, (p) => p.effort_change_pct, "change", " %"), failed],
+      layouts.change),
   ]);
 }

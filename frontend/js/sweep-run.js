@@ -18,14 +18,32 @@ export function severityList(from, to, step) {
   return [...new Set(values)];
 }
 
-/** The sweep summary of one simulation (the fields of the API's sweep points). */
+/** ∫|τ|dt change from the model's normal gait (%) per joint and in total, from a leg's effort windows. */
+function effortChange(windows) {
+  const out = {};
+  let total = 0;
+  let normal = 0;
+  for (const [joint, w] of Object.entries(windows)) {
+    out[joint] = w.change_from_normal_pct;
+    if (w.change_from_normal_pct === null) return { ...out, total: null };
+    total += w.cycle.abs_impulse_nms;
+    normal += w.cycle.abs_impulse_nms / (1 + w.change_from_normal_pct / 100);
+  }
+  return { ...out, total: normal > 0 ? 100 * (total / normal - 1) : null };
+}
+
+/** The sweep summary of one simulation (the fields of the API's sweep points, plus the GVS per joint and
+ * the effort change against the model's normal gait). */
 export function summarise(result, severity, side) {
   let effort = null;
   if (result.effort?.[side]) {
     effort = Object.fromEntries(Object.entries(result.effort[side]).map(([j, w]) => [j, w.cycle.abs_impulse_nms]));
     effort.total = Object.values(effort).reduce((a, b) => a + b, 0);
   }
+  const normal = result.comparison?.model_normal?.joints;
   return {
+    gvs_normal_deg: normal ? Object.fromEntries(Object.entries(normal).map(([j, v]) => [j, v.gvs])) : null,
+    effort_change_pct: result.effort?.[side] ? effortChange(result.effort[side]) : null,
     severity_pct: severity,
     status: result.status,
     message: result.message,

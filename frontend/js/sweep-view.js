@@ -1,13 +1,17 @@
 // The severity-sweep section: its inputs, run/cancel/bisect buttons, progress and result text.
 
 import { $, fmt } from "./dom.js";
-import { bisect, bracket, runPoints, severityList } from "./sweep-run.js";
+import { bisect, bracket, pointBody, runPoints, severityList } from "./sweep-run.js";
 import { renderSweepPlots } from "./sweep-plots.js";
+import { renderSweepTable } from "./sweep-table.js";
+
+/** What a sweep depends on: the simulation request without severity and custom modifiers. */
+export const sweepKey = (state) => JSON.stringify(pointBody(state, 0));
 
 export class SweepView {
   /**
    * @param {() => object} getState  the page state
-   * @param {(severity: number) => void} onOpen  show one severity in the main view
+   * @param {(state: object) => void} onOpen  show this state (one point of the sweep) in the main view
    * @param {() => void} onInputs  a sweep input changed (the URL follows)
    */
   constructor({ getState, onOpen, onInputs }) {
@@ -15,6 +19,7 @@ export class SweepView {
     this.points = [];
     this.threshold = null;
     this.controller = null;
+    this.state = null; // the page state the points were simulated for
     this.concurrency = 2;
     this.ran = false;
     $("sweep-run").addEventListener("click", () => this.run());
@@ -63,10 +68,38 @@ export class SweepView {
     else bar.value = done;
   }
 
-  /** Redraw the plots and the threshold sentence; resolves when the plots are drawn. */
+  /** The page state of one point: the sweep's own inputs at that severity, without custom modifiers. */
+  pointState(severity) {
+    return { ...this.state, severity, custom: [] };
+  }
+
+  /** Clear the sweep if `state` asks for other simulations than its points (preset, side, gait, …). */
+  follow(state) {
+    if (this.state && sweepKey(this.state) !== sweepKey(state)) {
+      this.clear("The sweep was cleared: its inputs changed (preset, side, reference or gait). Run it again.");
+    }
+  }
+
+  clear(text) {
+    this.controller?.abort();
+    this.controller = null;
+    this.points = [];
+    this.threshold = null;
+    this.state = null;
+    this.ran = false;
+    this.progress(0, 1);
+    this.setBusy(false, text);
+    this.draw();
+    this.onInputs();
+  }
+
+  /** Redraw the plots, the table and the threshold sentence; resolves when the plots are drawn. */
   draw() {
     const max = this.maxSeverity ?? 100;
-    const drawn = renderSweepPlots($("plot-sweep-gps"), $("plot-sweep-effort"), this.points, this.threshold, max);
+    const nodes = { gps: $("plot-sweep-gps"), gvs: $("plot-sweep-gvs"), effort: $("plot-sweep-effort"),
+      change: $("plot-sweep-change") };
+    const drawn = renderSweepPlots(nodes, this.points, this.threshold, max);
+    renderSweepTable($("sweep-table"), this.points, (p) => this.onOpen(this.pointState(p.severity_pct)));
     const t = this.threshold;
     let text = "";
     if (t) {
@@ -85,6 +118,7 @@ export class SweepView {
     const state = this.getState();
     const severities = this.severities();
     this.ran = true;
+    this.state = state;
     this.onInputs();
     this.controller = new AbortController();
     this.points = [];
@@ -113,15 +147,20 @@ export class SweepView {
     }
   }
 
+  /** Bisect on the server, then fetch its probes through the cache so that every point has the same data. */
   async refine() {
-    const state = this.getState();
+    const { state } = this;
     const severities = this.severities();
     this.controller = new AbortController();
     this.progress(null, 1);
     this.setBusy(true, "Bisecting the threshold on the server…");
     try {
       const out = await bisect(state, severities, this.controller.signal);
-      this.points = out.points;
+      const have = new Set(this.points.map((p) => p.severity_pct));
+      const probes = [...new Set(out.points.map((p) => p.severity_pct))].filter((s) => !have.has(s));
+      const extra = await runPoints(state, probes, { concurrency: this.concurrency, signal: this.controller.signal,
+        onPoint: () => {} });
+      this.points = [...this.points, ...extra];
       this.threshold = out.threshold;
       this.progress(1, 1);
       this.setBusy(false, "Threshold bisected.");
@@ -142,10 +181,10 @@ export class SweepView {
 
   /** A click on a sweep point opens that severity in the main view (call once the plots exist). */
   bindClicks() {
-    for (const id of ["plot-sweep-gps", "plot-sweep-effort"]) {
+    for (const id of ["plot-sweep-gps", "plot-sweep-gvs", "plot-sweep-effort", "plot-sweep-change"]) {
       $(id).on?.("plotly_click", (event) => {
         const x = event.points?.[0]?.x;
-        if (Number.isFinite(x)) this.onOpen(x);
+        if (this.state && Number.isFinite(x)) this.onOpen(this.pointState(x));
       });
     }
   }

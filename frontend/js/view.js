@@ -1,13 +1,16 @@
 // Drawing a result (or its absence) on the whole page: status, legend, cycle plots, summary, heat map,
 // stick figure and the download buttons.
 
+import { contactSentence } from "./contact.js";
 import { legendEntries, renderCyclePlots } from "./cycle-plots.js";
 import { $ } from "./dom.js";
 import { renderHeatmap } from "./heatmap.js";
 import { renderLegend } from "./legend.js";
+import { STYLE } from "./palette.js";
 import { phaseList } from "./phases.js";
 import { describeStatus, renderStatus } from "./status.js";
 import { clearSummary, renderSummary } from "./summary.js";
+import { renderTimelinePlots } from "./timeline-plots.js";
 
 /** Trace labels that name the simulated case. */
 export function traceLabels(state, presets) {
@@ -29,18 +32,34 @@ export function traceLabels(state, presets) {
 export function renderResult(given, state, presets, stick, { normalCycle = null, refs = null } = {}) {
   const result = given.reference_curves || !refs ? given : { ...given, reference_curves: refs };
   const labels = traceLabels(state, presets);
-  renderStatus($("status"), result);
-  renderLegend($("legend"), legendEntries(result, state, labels));
+  renderStatus($("status"), result, contactSentence(result));
+  const timeline = !result.cycle && result.timeline;
+  renderLegend($("legend"), timeline ? timelineLegend(labels) : legendEntries(result, state, labels));
   const note = result.cycle ? null : `No gait cycle to plot:<br>${describeStatus(result).headline.split(" — ")[0].toLowerCase()}`;
   const drawn = [
-    renderCyclePlots(result, state, labels, result.cycle ? null : normalCycle, note),
+    timeline ? renderTimelinePlots(result, state, labels)
+      : renderCyclePlots(result, state, labels, result.cycle ? null : normalCycle, note),
     renderHeatmap($("plot-heatmap"), result.comparison?.reference, state.heatUnit),
   ];
   renderSummary(result);
-  stick.setData(result.stick_figure, phaseList(result, state.phases), result.spatiotemporal?.stride_time_s);
+  if (timeline) stick.setTimeline(result.timeline);
+  else {
+    stick.setData(result.stick_figure, phaseList(result, state.phases), result.spatiotemporal?.stride_time_s,
+      { side: result.cycle?.side, toeOffPct: result.cycle?.legs?.[result.cycle?.side]?.toe_off_pct,
+        timing: state.phases });
+  }
   $("download-csv").disabled = !result.cycle;
   $("download-json").disabled = false;
   return Promise.all(drawn);
+}
+
+/** The legend of a failure's time axis: the simulated leg only (humans and the normal gait have cycles). */
+function timelineLegend(labels) {
+  return [
+    { kind: "pathological", text: `${labels.pathological}, up to the failure`, style: STYLE.pathological },
+    { kind: "note", text: "No complete gait cycle: what was simulated, against time; no human or normal-gait "
+      + "curves on a time axis" },
+  ];
 }
 
 /** Plots with the reference only (no result yet). */
