@@ -20,6 +20,11 @@ export class Controls {
     this.bind();
   }
 
+  /** The model-assumption inputs (model-options.js), once the server's schema is known. */
+  setModel(model) {
+    this.model = model;
+  }
+
   /** Ask for a simulation if every input is valid; otherwise say which are not and send nothing. */
   simulate(immediate) {
     this.onChange(this.valid() ? "simulate" : "invalid", { immediate });
@@ -74,7 +79,7 @@ export class Controls {
       const range = `between ${input.min} and ${input.max}`;
       problems.push(`${label} must be ${input.value === "" ? "given, " : ""}${range}`);
     }
-    $("form-error").textContent = problems.length ? `Out of range, not simulated: ${problems.join("; ")}.` : "";
+    $("form-error").textContent = problems.length ? `Not simulated, out of range: ${problems.join("; ")}.` : "";
     return !problems.length;
   }
 
@@ -128,6 +133,7 @@ export class Controls {
       gait,
       maxSteps: Number($("max-steps").value),
       custom: this.custom.get(),
+      model: this.model ? this.model.read() : base.model,
     };
   }
 
@@ -152,7 +158,10 @@ export class Controls {
     pick("reading", state.gait.step_length_reading);
     $("max-steps").value = String(state.maxSteps);
     this.custom.set(state.custom);
+    this.model?.write(state.model);
     this.showSeverity();
-    if (state.custom.length || JSON.stringify(state.gait) !== JSON.stringify(DEFAULTS.gait)) $("advanced").open = true;
+    const changed = state.custom.length || Object.keys(state.model).length
+      || JSON.stringify(state.gait) !== JSON.stringify(DEFAULTS.gait);
+    if (changed) $("advanced").open = true;
   }
 }

@@ -10,6 +10,7 @@ import { $ } from "./dom.js";
 import { downloadCSV, downloadJSON, downloadPNG } from "./downloads.js";
 import { resizeAll } from "./plot-base.js";
 import { LatestRunner } from "./latest.js";
+import { ModelOptions, modelSchema } from "./model-options.js";
 import { referenceCurves } from "./reference.js";
 import { fromSearch, normalBody, simulateBody, simulationKey, toSearch } from "./state.js";
 import { markOutdated } from "./stale.js";
@@ -164,7 +165,10 @@ function fieldControl(field) {
     return document.querySelectorAll(".custom-row [data-field=value]")[Number(parts[2])] || null;
   }
   if (parts[0] === "pathology") return $(parts[1] || "") || null;
-  if (parts[0] === "model") return $(`model-${parts.at(-1)}`);
+  if (parts[0] === "model") {
+    const last = parts.at(-1);
+    return /^\d+$/.test(last) ? $(`model-${parts.at(-2)}-${last}`) : $(`model-${last}`);
+  }
   return { max_steps: $("max-steps"), reference: $("reference"), hip: $("hip") }[field] || null;
 }
 
@@ -298,6 +302,9 @@ async function boot() {
   }
   for (const p of presets) page.presets.set(p.name, p);
   controls.setOptions(presets, references);
+  const modelFields = await modelSchema();
+  controls.setModel(new ModelOptions(modelFields, () => controls.simulate(true)));
+  if (!modelFields) page.state = { ...page.state, model: {} }; // this server takes none: never send them
   controls.write(page.state);
   page.state = { ...controls.read(page.state), sweep: page.state.sweep };
   const maxSeverity = page.presets.get(page.state.preset)?.max_severity_pct ?? 100;

@@ -1,6 +1,8 @@
 // The page state (every input), its URL form and the API request it stands for.
 // The URL holds all of it, so a copied link reproduces the exact view.
 
+import { formatModel, modelBody, parseModel } from "./model-state.js";
+
 export const GAIT_FIELDS = [
   // [state key, URL key, label, unit, min, max, step, default]
   ["step_length", "sl", "Step length SL", "m", 0.1, 1.6, 0.01, 0.8],
@@ -29,6 +31,7 @@ export const DEFAULTS = Object.freeze({
     ["step_length_reading", "foot_separation"]]))),
   maxSteps: 40,
   custom: Object.freeze([]),
+  model: Object.freeze({}), // model assumptions the user changed (model-state.js)
   heatUnit: "deg",
   sweep: Object.freeze({ from: 0, to: 100, step: 10, run: false }),
   projector: false,
@@ -79,6 +82,7 @@ export function fromSearch(search) {
     gait,
     maxSteps: Math.round(number(q.get("steps"), ...MAX_STEPS, DEFAULTS.maxSteps)),
     custom: q.getAll("mod").map(parseModifier).filter(Boolean).slice(0, MAX_CUSTOM),
+    model: parseModel(q),
     heatUnit: oneOf(q.get("heat"), HEAT_UNITS, DEFAULTS.heatUnit),
     sweep: {
       from: number(q.get("sw_from"), 0, 1000, DEFAULTS.sweep.from),
@@ -104,6 +108,7 @@ export function toSearch(state) {
   q.set("reading", state.gait.step_length_reading);
   q.set("steps", String(state.maxSteps));
   for (const m of state.custom) q.append("mod", formatModifier(m));
+  formatModel(q, state.model);
   q.set("heat", state.heatUnit);
   q.set("sw_from", String(state.sweep.from));
   q.set("sw_to", String(state.sweep.to));
@@ -126,6 +131,7 @@ export function simulateBody(state) {
     reference: state.reference,
     hip: state.hip,
     max_steps: state.maxSteps,
+    ...modelBody(state.model),
   };
 }
 

@@ -3,6 +3,7 @@
 // the points, and POST /api/sweep can bisect it on the server.
 
 import { api } from "./api.js";
+import { modelBody } from "./model-state.js";
 import { simulateBody } from "./state.js";
 
 export const MAX_POINTS = 21;
@@ -97,7 +98,7 @@ export async function runPoints(state, severities, { concurrency = 2, signal, on
 export async function bisect(state, severities, signal) {
   const out = await api.sweep({
     preset: state.preset, side: state.side, severities, gait: { ...state.gait },
-    reference: state.reference, hip: state.hip, max_steps: state.maxSteps,
+    reference: state.reference, hip: state.hip, max_steps: state.maxSteps, ...modelBody(state.model),
   }, signal);
   return { points: [...out.points, ...out.threshold.probes], threshold: { ...out.threshold, bisected: true } };
 }

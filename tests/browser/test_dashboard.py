@@ -133,8 +133,9 @@ def test_a_falling_case_shows_the_fall_status(page, server, screenshots):
     cause = page.evaluate("window.pathogait.result.failure.message")
     assert cause in page.inner_text("#status")
     if page.evaluate("window.pathogait.result.cycle") is None:
-        notes = [a["text"] for a in annotations(page, "plot-angle-hip") if a["name"] == "note"]
-        assert notes and notes[0].startswith("No gait cycle"), notes
+        # issue 13: what was simulated, on a time axis up to the failure (not empty plots)
+        assert [t["meta"] for t in traces(page, "plot-angle-hip")] == ["timeline"]
+        assert "failure" in [a["name"] for a in annotations(page, "plot-angle-hip")]
         assert page.is_disabled("#download-csv")
     assert page.errors == [], page.errors
     page.screenshot(path=screenshots / "main-falling.png", full_page=True)
