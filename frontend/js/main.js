@@ -307,6 +307,10 @@ async function boot() {
   if (!modelFields) page.state = { ...page.state, model: {} }; // this server takes none: never send them
   controls.write(page.state);
   page.state = { ...controls.read(page.state), sweep: page.state.sweep };
+  // on a phone the comparison inputs fold away (unless set), so that the plots follow the slider closely
+  const defaults = fromSearch("");
+  const comparing = ["reference", "hip", "phases", "otherLeg"].some((k) => page.state[k] !== defaults[k]);
+  if (matchMedia("(max-width: 600px)").matches && !comparing) $("comparison").open = false;
   const maxSeverity = page.presets.get(page.state.preset)?.max_severity_pct ?? 100;
   sweep.setInputs(page.state.sweep, maxSeverity);
   sweep.ran = page.state.sweep.run;

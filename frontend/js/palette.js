@@ -36,3 +36,8 @@ export const DIVERGING = [
 export function plotFontSize() {
   return document.documentElement.classList.contains("projector") ? 17 : 12;
 }
+
+/** Height (px) of one row of phase labels above a cycle plot (font plotFontSize() − 2, with line spacing). */
+export function phaseRowPx() {
+  return Math.ceil(1.4 * (plotFontSize() - 2));
+}

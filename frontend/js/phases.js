@@ -1,6 +1,6 @@
 // Rancho Los Amigos phases: shaded spans, labels and the stance/swing boundaries drawn on every cycle plot.
 
-import { STYLE, plotFontSize } from "./palette.js";
+import { STYLE, phaseRowPx, plotFontSize } from "./palette.js";
 
 export const PHASE_NAMES = {
   IC: "initial contact",
@@ -55,7 +55,7 @@ export function phaseDecorations(phases, toeOffs) {
     const narrow = p.end_pct - p.start_pct < 4;
     return {
       xref: "x", yref: "paper", x: narrow ? p.start_pct : (p.start_pct + p.end_pct) / 2, y: 1,
-      yshift: i % 2 ? plotFontSize() : 0,
+      yshift: i % 2 ? phaseRowPx() : 0,
       xanchor: narrow ? "right" : "center", yanchor: "bottom", showarrow: false, text: p.name,
       font: { size: plotFontSize() - 2, color: "#333333" }, hovertext: PHASE_NAMES[p.name] || p.name, name: "phase-label",
     };

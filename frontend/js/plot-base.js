@@ -1,6 +1,6 @@
 // Plotly plumbing shared by every plot: the common layout, the grey mean ± SD band, drawing and PNG export.
 
-import { STYLE, plotFontSize } from "./palette.js";
+import { STYLE, phaseRowPx, plotFontSize } from "./palette.js";
 
 /** No mode bar: the page has one PNG path (the PNG button: title and legend included), nothing goes to a
  * cloud, and no toolbar buttons crowd the keyboard order. Drag to zoom, double-click to reset. */
@@ -16,7 +16,7 @@ export const PLOT_CONFIG = {
 export function cycleLayout(yTitle, extra = {}) {
   const size = plotFontSize();
   return {
-    margin: { l: 58, r: 12, t: 26 + size, b: 44 }, // two rows of phase labels above the plot
+    margin: { l: 58, r: 12, t: 26 + phaseRowPx(), b: 44 }, // two rows of phase labels above the plot
     font: { family: "system-ui, -apple-system, 'Segoe UI', Roboto, sans-serif", size, color: "#222222" },
     xaxis: { title: { text: "% gait cycle" }, range: [0, 100], dtick: 20, zeroline: false, fixedrange: false,
       showgrid: true, gridcolor: "#E6E6E6" },

@@ -74,7 +74,9 @@ def test_a_server_error_says_what_in_words_and_marks_the_previous_result(page, s
     else:
         assert page.evaluate("window.pathogait.result.input.gait.knee_bias_rad") == pytest.approx(-0.1)
         assert page.is_hidden("#stale-note")
-    assert page.errors == [], page.errors
+    # Chromium logs the 422 response itself; nothing else may reach the console
+    errors = [e for e in page.errors if "responded with a status of 422" not in e]
+    assert errors == [], errors
 
 
 # 2 and 3. the sweep belongs to its inputs; GVS vs the model's normal gait and the effort change ---------------
@@ -161,6 +163,7 @@ def test_one_tab_pass_is_short_visible_and_in_reading_order(page, server):
     page.click("#sweep-run")
     wait_sweep_done(page)
     page.evaluate("document.activeElement.blur(); window.scrollTo(0, 0)")
+    page.mouse.click(2, 2)  # the top-left corner of the top bar: Tab starts from the top of the page
     seen = []
     for _ in range(120):
         page.keyboard.press("Tab")
@@ -172,7 +175,7 @@ def test_one_tab_pass_is_short_visible_and_in_reading_order(page, server):
                     outline: s.outlineStyle, width: parseFloat(s.outlineWidth),
                     sweepPoint: !!e.closest('#sweep-table'), plotly: !!e.closest('.js-plotly-plot')}; }""")
         if info is None or (seen and info["id"] == seen[0]["id"]):
-            break
+            break  # left the page, or came round again
         seen.append(info)
     ids = [s["id"] for s in seen]
     assert len(seen) <= 60, (len(seen), ids)
