@@ -12,7 +12,7 @@ import { resizeAll } from "./plot-base.js";
 import { LatestRunner } from "./latest.js";
 import { ModelOptions, modelSchema } from "./model-options.js";
 import { referenceCurves } from "./reference.js";
-import { fromSearch, normalBody, simulateBody, simulationKey, toSearch } from "./state.js";
+import { DEFAULTS, fromSearch, normalBody, simulateBody, simulationKey, toSearch } from "./state.js";
 import { markOutdated } from "./stale.js";
 import { watchOverflow } from "./scroll-hint.js";
 import { renderError } from "./status.js";
@@ -26,6 +26,7 @@ const page = {
   shown: null, // {key, label} of the result drawn: its simulation inputs and its name
   presets: new Map(),
   normals: new Map(), // normalBody JSON → cycle legs of the model's normal gait
+  normalResults: new Map(), // normalBody JSON → the normal gait's analysis (About the model, its cycle)
   timings: [], // ms from a request (e.g. slider release) to the plots drawn
 };
 let controls;
@@ -64,13 +65,17 @@ function setBusy(busy) {
   busyTimer = setInterval(tick, 500);
 }
 
-/** The model's normal gait for the state's gait parameters, when the simulation itself has no cycle. */
-async function fetchNormal(state, signal) {
+/** The analysis of the model's normal gait for the state's inputs (a server-cached request), kept per body. */
+async function normalAnalysis(state) {
   const key = JSON.stringify(normalBody(state));
-  if (!page.normals.has(key)) {
-    const normal = await api.simulate(normalBody(state), signal);
-    page.normals.set(key, normal.cycle?.legs || null);
-  }
+  if (!page.normalResults.has(key)) page.normalResults.set(key, await api.simulate(normalBody(state)));
+  return page.normalResults.get(key);
+}
+
+/** The model's normal gait for the state's gait parameters, when the simulation itself has no cycle. */
+async function fetchNormal(state) {
+  const key = JSON.stringify(normalBody(state));
+  if (!page.normals.has(key)) page.normals.set(key, (await normalAnalysis(state)).cycle?.legs || null);
   return page.normals.get(key);
 }
 
@@ -111,21 +116,14 @@ function drawGroundReaction() {
   if (on && page.result) renderGroundReaction($("plot-grf"), page.result);
 }
 
-/** The model's normal gait for the page's inputs (a server-cached analysis), or the result itself. */
-async function normalAnalysis(state) {
-  if (page.result && state.preset === "normal" && !state.custom.length) return page.result;
-  const key = JSON.stringify(normalBody(state));
-  if (page.normalAnalysis?.key !== key) page.normalAnalysis = { key, result: await api.simulate(normalBody(state)) };
-  return page.normalAnalysis.result;
-}
-
 /** Fill "About the model" with the numbers of the normal gait, when it is open. */
 async function refreshAbout() {
   if (!$("about").open) return;
   const state = page.state;
+  const isNormal = page.result && state.preset === "normal" && !state.custom.length;
   let normal = null;
   try {
-    normal = await normalAnalysis(state);
+    normal = isNormal ? page.result : await normalAnalysis(state);
   } catch {
     // the panel then says that its numbers are not available
   }
@@ -238,6 +236,12 @@ function bindButtons() {
     }
   });
   $("show-grf").addEventListener("change", drawGroundReaction);
+  $("show-timeline").addEventListener("change", () => page.result && redraw());
+  let resizing = null; // heat-map numbers and phase labels depend on the plots' width
+  window.addEventListener("resize", () => {
+    clearTimeout(resizing);
+    resizing = setTimeout(() => page.result && redraw(), 250);
+  });
   $("about").addEventListener("toggle", refreshAbout);
   $("download-json").addEventListener("click", () => page.result && downloadJSON(page.state, page.result));
   $("download-csv").addEventListener("click", () => downloadCSV(page.state).catch((e) => renderError($("status"), e)));
@@ -308,8 +312,7 @@ async function boot() {
   controls.write(page.state);
   page.state = { ...controls.read(page.state), sweep: page.state.sweep };
   // on a phone the comparison inputs fold away (unless set), so that the plots follow the slider closely
-  const defaults = fromSearch("");
-  const comparing = ["reference", "hip", "phases", "otherLeg"].some((k) => page.state[k] !== defaults[k]);
+  const comparing = ["reference", "hip", "phases", "otherLeg"].some((k) => page.state[k] !== DEFAULTS[k]);
   if (matchMedia("(max-width: 600px)").matches && !comparing) $("comparison").open = false;
   const maxSeverity = page.presets.get(page.state.preset)?.max_severity_pct ?? 100;
   sweep.setInputs(page.state.sweep, maxSeverity);

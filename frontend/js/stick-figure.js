@@ -142,7 +142,7 @@ export class StickFigure {
     const t = timeline.time_s[i];
     const end = timeline.failure_time_s;
     this.caption.dataset.phase = "";
-    const text = `t = ${t.toFixed(2)} s, step ${timeline.step[i]}, ${stanceSide} leg in stance`
+    const text = `t = ${t.toFixed(2)} s, step ${timeline.step[i] + 1}, ${stanceSide} leg in stance`
       + (last ? ` — the moment of failure (t = ${end.toFixed(2)} s)` : ` (fails at t = ${end.toFixed(2)} s)`);
     this.scrub.setAttribute("aria-valuetext", text);
     this.caption.textContent = text;

@@ -33,7 +33,9 @@ export function renderResult(given, state, presets, stick, { normalCycle = null,
   const result = given.reference_curves || !refs ? given : { ...given, reference_curves: refs };
   const labels = traceLabels(state, presets);
   renderStatus($("status"), result, contactSentence(result));
-  const timeline = !result.cycle && result.timeline;
+  // a failed walk on a time axis: always without a cycle, on request when it has one (its last cycle)
+  $("timeline-option").hidden = !(result.cycle && result.timeline);
+  const timeline = result.timeline && (!result.cycle || $("show-timeline").checked);
   renderLegend($("legend"), timeline ? timelineLegend(labels) : legendEntries(result, state, labels));
   const note = result.cycle ? null : `No gait cycle to plot:<br>${describeStatus(result).headline.split(" — ")[0].toLowerCase()}`;
   const drawn = [
@@ -57,7 +59,7 @@ export function renderResult(given, state, presets, stick, { normalCycle = null,
 function timelineLegend(labels) {
   return [
     { kind: "pathological", text: `${labels.pathological}, up to the failure`, style: STYLE.pathological },
-    { kind: "note", text: "No complete gait cycle: what was simulated, against time; no human or normal-gait "
+    { kind: "note", text: "What was simulated, against time, up to the failure; no human or normal-gait "
       + "curves on a time axis" },
   ];
 }

@@ -73,6 +73,26 @@ def test_a_failed_walk_shows_what_was_simulated_up_to_the_failure(page, server, 
     assert page.errors == [], page.errors
 
 
+def test_a_walk_that_fails_after_a_cycle_shows_that_cycle_or_the_whole_walk(page, server):
+    """Myelodysplasia at 104 % fails at step 6: its last complete cycle first, the walk up to the fall on
+    request."""
+    open_dashboard(page, server, "preset=myelodysplasia&severity=104&steps=10")
+    result = page.evaluate("window.pathogait.result")
+    assert result["status"] in ("fell", "failed") and result["cycle"] is not None, result["status"]
+    assert "pathological" in [t["meta"] for t in traces(page, "plot-angle-knee")]
+    assert page.is_visible("#timeline-option")
+    page.check("#show-timeline")
+    page.wait_for_function("document.getElementById('plot-angle-knee').data[0].meta === 'timeline'")
+    steps = [a["text"] for a in annotations(page, "plot-angle-knee") if a["name"] == "step-label"]
+    assert steps[0] == "step 1" and steps[-1] == f"step {result['failure']['step']}", steps
+    page.focus("#stick-scrub")
+    page.keyboard.press("End")
+    assert "the moment of failure" in page.inner_text("#stick-caption")
+    page.uncheck("#show-timeline")
+    page.wait_for_function("document.getElementById('plot-angle-knee').data.some(t => t.meta === 'pathological')")
+    assert page.errors == [], page.errors
+
+
 def test_the_normal_reaction_is_plotted_on_request(page, server):
     open_dashboard(page, server, MYELO)
     assert page.is_hidden("#grf-card")
