@@ -233,8 +233,12 @@ def test_layout_holds_at_each_width(page, server, screenshots, width, projector)
         assert len(phases) == 8, phases
         clash = [(a["t"], b["t"]) for i, a in enumerate(phases) for b in phases[i + 1:] if boxes_overlap(a, b)]
         assert clash == [], (pid, clash)
-    cells = text_boxes(page, "#plot-heatmap text.heatmap-label, #plot-heatmap .textpoint text")
-    assert not any(boxes_overlap(a, b) for i, a in enumerate(cells) for b in cells[i + 1:]), cells
+    cells = text_boxes(page, "#plot-heatmap .heatmap-label text, #plot-heatmap text.heatmap-label")
+    if width == 1440 and not projector:
+        assert len(cells) == 24, cells  # 3 joints × 8 phases where there is room for them
+    ticks = text_boxes(page, "#plot-heatmap .xtick text")
+    for group in (cells, ticks):
+        assert not any(boxes_overlap(a, b) for i, a in enumerate(group) for b in group[i + 1:]), group
     cut = page.evaluate("""() => [...document.querySelectorAll('.card')].filter(c => c.scrollWidth > c.clientWidth + 1)
         .map(c => ({id: c.id, hint: getComputedStyle(c, '::before').content}))""")
     assert all("Scroll sideways" in c["hint"] for c in cut), cut
@@ -267,7 +271,7 @@ def test_custom_modifiers_start_neutral_and_every_invalid_field_is_named(page, s
     row.locator("[data-field=kind]").select_option("max_torque_nm")
     assert float(row.locator("[data-field=value]").input_value()) == math.ceil(max(0, *normal))
     wait_rendered(page, renders + 2)
-    assert page.evaluate("window.pathogait.result.status") == before
+    assert page.evaluate("window.pathogait.result.input.custom[0].max_torque_nm") == math.ceil(max(0, *normal))
     row.locator("[data-field=kind]").select_option("strength")
     assert row.locator("[data-field=value]").input_value() == "1"
     wait_rendered(page, renders + 3)
