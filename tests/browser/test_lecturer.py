@@ -110,6 +110,22 @@ def test_sweep_shows_the_deviation_from_normal_is_cleared_by_new_inputs_and_open
     assert page.errors == [], page.errors
 
 
+def test_bisected_probes_carry_the_same_data_as_the_sweeps_points(page, server):
+    open_dashboard(page, server, "preset=myelodysplasia&severity=50&steps=10&sw_from=0&sw_to=111&sw_step=50")
+    page.click("#sweep-run")
+    wait_sweep_done(page)
+    page.click("#sweep-bisect")
+    page.wait_for_function("document.getElementById('sweep-progress-text').textContent === 'Threshold bisected.'",
+                           timeout=SIM_WAIT_MS)
+    assert "bisected on the server" in page.inner_text("#sweep-threshold")
+    points = page.locator("#sweep-table tbody tr").count()
+    assert points > 4  # 0, 50, 100, 111 and the probes
+    walking = page.evaluate("document.getElementById('plot-sweep-gvs').data.find(t => t.meta === 'gvs-knee').x")
+    gps = page.evaluate("document.getElementById('plot-sweep-gps').data.find(t => t.meta === 'gps').x")
+    assert sorted(walking) == sorted(gps) and len(gps) >= 3  # every walking point has its GVS too
+    assert page.errors == [], page.errors
+
+
 # 4. about the model -----------------------------------------------------------------------------------------
 
 def test_about_the_model_gives_the_normal_gaits_own_numbers(page, server):
