@@ -9,7 +9,8 @@ import pytest
 
 from pathogait.clinical.cycle import ANGLES, MOMENTS
 
-WALKS = {"max_steps": 3}
+#: Four steps (other tests' three-step walk must stay a cache miss for them in the shared client).
+WALKS = {"max_steps": 4}
 MODEL_MASS_KG = 40.0  # paper Table 1: human moments (N m/kg) are scaled by it
 
 
