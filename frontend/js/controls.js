@@ -49,7 +49,7 @@ export class Controls {
     $("reference").addEventListener("change", () => { this.describeReference(); simulate(true)(); });
     for (const id of ["side", "hip", "reading", "max-steps"]) $(id).addEventListener("change", simulate(true));
     for (const input of $("gait-inputs").querySelectorAll("input")) input.addEventListener("change", simulate(true));
-    for (const id of ["phases", "other-leg", "heat-unit"]) {
+    for (const id of ["phases", "other-leg", "heat-unit", "show-grf", "show-timeline"]) {
       $(id).addEventListener("change", () => this.onChange("view", { immediate: true }));
     }
   }
@@ -129,6 +129,8 @@ export class Controls {
       hip: $("hip").value,
       phases: $("phases").value,
       otherLeg: $("other-leg").checked,
+      showGrf: $("show-grf").checked,
+      showTimeline: $("show-timeline").checked,
       heatUnit: $("heat-unit").value,
       gait,
       maxSteps: Number($("max-steps").value),
@@ -154,6 +156,8 @@ export class Controls {
     pick("phases", state.phases);
     pick("heat-unit", state.heatUnit);
     $("other-leg").checked = state.otherLeg;
+    $("show-grf").checked = state.showGrf;
+    $("show-timeline").checked = state.showTimeline;
     for (const input of $("gait-inputs").querySelectorAll("input")) input.value = String(state.gait[input.dataset.gait]);
     pick("reading", state.gait.step_length_reading);
     $("max-steps").value = String(state.maxSteps);

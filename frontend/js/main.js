@@ -3,7 +3,6 @@
 
 import { renderAbout } from "./about.js";
 import { api } from "./api.js";
-import { renderGroundReaction } from "./contact.js";
 import { Controls } from "./controls.js";
 import { buildPlotCards, plotTitle } from "./cycle-plots.js";
 import { $ } from "./dom.js";
@@ -105,15 +104,7 @@ async function show(result, state, info) {
   document.body.dataset.renders = String(Number(document.body.dataset.renders) + 1);
   document.body.dataset.lastMs = ms.toFixed(0);
   if (!result.cycle && normal === undefined) fillInNormal(result, state);
-  drawGroundReaction();
   refreshAbout();
-}
-
-/** The normal reaction plot, when asked for (it follows the result shown). */
-function drawGroundReaction() {
-  const on = $("show-grf").checked;
-  $("grf-card").hidden = !on;
-  if (on && page.result) renderGroundReaction($("plot-grf"), page.result);
 }
 
 /** Fill "About the model" with the numbers of the normal gait, when it is open. */
@@ -235,8 +226,6 @@ function bindButtons() {
       markOutdated("the simulation of the current inputs was cancelled", page.shown.label);
     }
   });
-  $("show-grf").addEventListener("change", drawGroundReaction);
-  $("show-timeline").addEventListener("change", () => page.result && redraw());
   let resizing = null; // heat-map numbers and phase labels depend on the plots' width
   window.addEventListener("resize", () => {
     clearTimeout(resizing);

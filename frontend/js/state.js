@@ -27,6 +27,8 @@ export const DEFAULTS = Object.freeze({
   hip: "flexion",
   phases: "standard",
   otherLeg: false,
+  showGrf: false, // plot the stance foot's normal reaction
+  showTimeline: false, // a failed walk with a cycle: the whole walk on a time axis instead
   gait: Object.freeze(Object.fromEntries(GAIT_FIELDS.map((f) => [f[0], f[7]]).concat([
     ["step_length_reading", "foot_separation"]]))),
   maxSteps: 40,
@@ -79,6 +81,8 @@ export function fromSearch(search) {
     hip: oneOf(q.get("hip"), HIP_OPTIONS, DEFAULTS.hip),
     phases: oneOf(q.get("phases"), PHASE_TIMINGS, DEFAULTS.phases),
     otherLeg: q.get("other") === "1",
+    showGrf: q.get("grf") === "1",
+    showTimeline: q.get("tl") === "1",
     gait,
     maxSteps: Math.round(number(q.get("steps"), ...MAX_STEPS, DEFAULTS.maxSteps)),
     custom: q.getAll("mod").map(parseModifier).filter(Boolean).slice(0, MAX_CUSTOM),
@@ -104,6 +108,8 @@ export function toSearch(state) {
   q.set("hip", state.hip);
   q.set("phases", state.phases);
   if (state.otherLeg) q.set("other", "1");
+  if (state.showGrf) q.set("grf", "1");
+  if (state.showTimeline) q.set("tl", "1");
   for (const [key, urlKey] of GAIT_FIELDS) q.set(urlKey, String(state.gait[key]));
   q.set("reading", state.gait.step_length_reading);
   q.set("steps", String(state.maxSteps));

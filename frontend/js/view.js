@@ -1,7 +1,7 @@
 // Drawing a result (or its absence) on the whole page: status, legend, cycle plots, summary, heat map,
 // stick figure and the download buttons.
 
-import { contactSentence } from "./contact.js";
+import { contactSentence, renderGroundReaction } from "./contact.js";
 import { legendEntries, renderCyclePlots } from "./cycle-plots.js";
 import { $ } from "./dom.js";
 import { renderHeatmap } from "./heatmap.js";
@@ -35,7 +35,7 @@ export function renderResult(given, state, presets, stick, { normalCycle = null,
   renderStatus($("status"), result, contactSentence(result));
   // a failed walk on a time axis: always without a cycle, on request when it has one (its last cycle)
   $("timeline-option").hidden = !(result.cycle && result.timeline);
-  const timeline = result.timeline && (!result.cycle || $("show-timeline").checked);
+  const timeline = result.timeline && (!result.cycle || state.showTimeline);
   renderLegend($("legend"), timeline ? timelineLegend(labels) : legendEntries(result, state, labels));
   const note = result.cycle ? null : `No gait cycle to plot:<br>${describeStatus(result).headline.split(" — ")[0].toLowerCase()}`;
   const drawn = [
@@ -43,6 +43,8 @@ export function renderResult(given, state, presets, stick, { normalCycle = null,
       : renderCyclePlots(result, state, labels, result.cycle ? null : normalCycle, note),
     renderHeatmap($("plot-heatmap"), result.comparison?.reference, state.heatUnit),
   ];
+  $("grf-card").hidden = !state.showGrf;
+  if (state.showGrf) drawn.push(renderGroundReaction($("plot-grf"), result));
   renderSummary(result);
   if (timeline) stick.setTimeline(result.timeline);
   else {

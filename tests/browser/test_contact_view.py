@@ -83,6 +83,7 @@ def test_a_walk_that_fails_after_a_cycle_shows_that_cycle_or_the_whole_walk(page
     assert page.is_visible("#timeline-option")
     page.check("#show-timeline")
     page.wait_for_function("document.getElementById('plot-angle-knee').data[0].meta === 'timeline'")
+    assert "tl=1" in page.url
     steps = [a["text"] for a in annotations(page, "plot-angle-knee") if a["name"] == "step-label"]
     assert steps[0] == "step 1" and steps[-1] == f"step {result['failure']['step']}", steps
     page.focus("#stick-scrub")
@@ -97,14 +98,14 @@ def test_the_normal_reaction_is_plotted_on_request(page, server):
     open_dashboard(page, server, MYELO)
     assert page.is_hidden("#grf-card")
     page.check("#show-grf")
-    assert page.is_visible("#grf-card")
+    assert page.is_visible("#grf-card") and "grf=1" in page.url
     page.wait_for_function("document.getElementById('plot-grf').data?.length > 0")
     grf = {t["meta"]: t for t in traces(page, "plot-grf")}
     expected = page.evaluate("window.pathogait.result.ground_reaction.normal_n")
     assert grf["normal-force"]["y"] == pytest.approx(expected)
     assert min(grf["pull"]["y"]) == pytest.approx(min(0, min(expected)))
     page.uncheck("#show-grf")
-    assert page.is_hidden("#grf-card")
+    assert page.is_hidden("#grf-card") and "grf=1" not in page.url
     assert page.errors == [], page.errors
 
 
