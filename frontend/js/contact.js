@@ -11,9 +11,11 @@ export function contactSentence(result) {
   if (!c) return null;
   const parts = [];
   if (c.violated && c.model === "pinned") {
-    const first = c.first_violation ? ` (first at step ${c.first_violation.step}, t = ${fmt(c.first_violation.time_s, 2)} s)` : "";
-    parts.push(`The stance foot is pinned: the ground would have had to pull the foot down with up to `
-      + `${fmt(Math.abs(c.min_normal_force_n), 0)} N during ${fmt(c.negative_normal_share_pct, 0)} % of stance${first}`);
+    const v = c.first_violation;
+    const first = v ? ` (first at step ${v.step}, t = ${fmt(v.time_s, 2)} s)` : "";
+    parts.push("The stance foot is pinned: the ground would have had to pull the foot down with up to "
+      + `${fmt(Math.abs(c.min_normal_force_n), 0)} N during ${fmt(c.negative_normal_share_pct, 0)} % `
+      + `of stance${first}`);
   } else if (!c.violated) {
     parts.push(`Unilateral contact holds: the ground only pushes (at least ${fmt(c.min_normal_force_n, 0)} N)`);
   }

@@ -36,7 +36,8 @@ export function renderHeatmap(node, comparison, unit) {
   }
   const z = deviationMatrix(comparison, unit);
   const limit = Math.max(1e-9, ...z.flat().filter((v) => v !== null).map(Math.abs));
-  const label = (digits) => z.map((row) => row.map((v) => (v === null ? "" : `${v > 0 ? "+" : ""}${v.toFixed(digits)}`)));
+  const label = (digits) => z.map((row) => row.map((v) =>
+    (v === null ? "" : `${v > 0 ? "+" : ""}${v.toFixed(digits)}`)));
   // numbers in the cells where they fit (about 0.6 em per character): one decimal, else whole numbers, else
   // on hover only
   const cell = (node.clientWidth - layout.margin.l - layout.margin.r - 60) / PHASES.length;

@@ -172,7 +172,9 @@ function controlLabel(node) {
  */
 function onControlChange(what, { immediate }) {
   if (what === "invalid") {
-    if (page.shown) markOutdated("the current inputs have a field out of range and were not simulated", page.shown.label);
+    if (page.shown) {
+      markOutdated("the current inputs have a field out of range and were not simulated", page.shown.label);
+    }
     return;
   }
   page.state = { ...controls.read(page.state), sweep: sweep.inputs() };

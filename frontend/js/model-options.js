@@ -68,7 +68,8 @@ export class ModelOptions {
     const hint = f.description ? el("p", { class: "hint" }, f.description) : null;
     if (f.values) {
       return el("div", { class: "field" }, el("label", { for: `model-${f.key}` }, f.label),
-        el("select", { id: `model-${f.key}` }, f.values.map((v) => el("option", { value: v, selected: v === f.default }, v))),
+        el("select", { id: `model-${f.key}` },
+          f.values.map((v) => el("option", { value: v, selected: v === f.default }, v))),
         hint);
     }
     const input = (id, label, value) => el("input", { id, type: "number", min: f.min, max: f.max, step: "any",

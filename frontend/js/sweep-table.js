@@ -11,8 +11,9 @@ export function renderSweepTable(node, points, onOpen) {
   const sorted = [...points].sort((a, b) => a.severity_pct - b.severity_pct);
   const rows = sorted.map((p) => {
     const gvs = p.gvs_normal_deg || {};
-    const open = el("button", { type: "button", class: "small", "aria-label": `Open severity ${fmt(p.severity_pct, 0)} %`,
-      dataset: { severity: String(p.severity_pct) }, onclick: () => onOpen(p) }, "Open");
+    const open = el("button", { type: "button", class: "small",
+      "aria-label": `Open severity ${fmt(p.severity_pct, 0)} %`, dataset: { severity: String(p.severity_pct) },
+      onclick: () => onOpen(p) }, "Open");
     return [`${fmt(p.severity_pct, 0)} %`, p.walking ? "walks" : `does not walk: ${p.message}`, fmt(p.sagittal_gps_deg),
       fmt(gvs.hip), fmt(gvs.knee), fmt(gvs.ankle), fmtChange(p.effort_change_pct?.total), open];
   });

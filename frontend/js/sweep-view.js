@@ -6,7 +6,7 @@ import { renderSweepPlots } from "./sweep-plots.js";
 import { renderSweepTable } from "./sweep-table.js";
 
 /** What a sweep depends on: the simulation request without severity and custom modifiers. */
-export const sweepKey = (state) => JSON.stringify(pointBody(state, 0));
+const sweepKey = (state) => JSON.stringify(pointBody(state, 0));
 
 export class SweepView {
   /**
@@ -76,7 +76,7 @@ export class SweepView {
   /** Clear the sweep if `state` asks for other simulations than its points (preset, side, gait, …). */
   follow(state) {
     if (this.state && sweepKey(this.state) !== sweepKey(state)) {
-      this.clear("The sweep was cleared: its inputs changed (preset, side, reference or gait). Run it again.");
+      this.clear("The sweep was cleared: its inputs changed (preset, side, reference, gait or model). Run it again.");
     }
   }
 

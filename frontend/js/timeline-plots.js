@@ -16,7 +16,8 @@ function decorations(timeline) {
     shapes.push({ type: "line", xref: "x", yref: "paper", x0: t[i], x1: t[i], y0: 0, y1: 1, layer: "below",
       line: { color: "#BBBBBB", width: 1 } });
     annotations.push({ xref: "x", yref: "paper", x: t[i], y: 1, xanchor: "left", yanchor: "bottom",
-      showarrow: false, text: `step ${k + 1}`, font: { size: plotFontSize() - 2, color: "#333333" }, name: "step-label" });
+      showarrow: false, text: `step ${k + 1}`, font: { size: plotFontSize() - 2, color: "#333333" },
+      name: "step-label" });
   });
   const end = timeline.failure_time_s;
   shapes.push({ type: "line", xref: "x", yref: "paper", x0: end, x1: end, y0: 0, y1: 1,

@@ -328,7 +328,8 @@ def test_back_undoes_one_deliberate_change_at_a_time(page, server):
     page.select_option("#preset", "myelodysplasia")
     wait_rendered(page, renders + 1)
     page.evaluate("""() => { const s = document.getElementById('severity'); s.value = '50';
-        s.dispatchEvent(new Event('input', {bubbles: true})); s.dispatchEvent(new Event('change', {bubbles: true})); }""")
+        s.dispatchEvent(new Event('input', {bubbles: true}));
+        s.dispatchEvent(new Event('change', {bubbles: true})); }""")
     wait_rendered(page, renders + 2)
     assert page.evaluate("history.length") >= 3
     page.go_back()
