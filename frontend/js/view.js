@@ -46,6 +46,7 @@ export function renderResult(given, state, presets, stick, { normalCycle = null,
   $("grf-card").hidden = !state.showGrf;
   if (state.showGrf) drawn.push(renderGroundReaction($("plot-grf"), result));
   renderSummary(result);
+  $("stick-h").textContent = timeline ? "The biped up to the failure" : "The biped over one cycle";
   if (timeline) stick.setTimeline(result.timeline);
   else {
     stick.setData(result.stick_figure, phaseList(result, state.phases), result.spatiotemporal?.stride_time_s,
