@@ -10,15 +10,26 @@ const CONDITION = { very_slow: "very slow", slow: "slow", free: "free speed", fa
 
 export class Controls {
   /**
-   * @param {(what: "simulate"|"view", options: {immediate: boolean}) => void} onChange
+   * @param {(what: "simulate"|"view"|"invalid", options: {immediate: boolean}) => void} onChange
+   * @param {(joint, action, side) => number|null} capFor  a torque cap that changes nothing yet (N·m)
    */
-  constructor(onChange) {
+  constructor(onChange, capFor) {
     this.onChange = onChange;
     this.presets = new Map();
     this.references = new Map();
-    this.custom = new CustomEditor(() => onChange("simulate", { immediate: true }));
+    this.custom = new CustomEditor(() => this.simulate(true), capFor);
     this.buildInputs();
     this.bind();
+  }
+
+  /** The model-assumption inputs (model-options.js), once the server's schema is known. */
+  setModel(model) {
+    this.model = model;
+  }
+
+  /** Ask for a simulation if every input is valid; otherwise say which are not and send nothing. */
+  simulate(immediate) {
+    this.onChange(this.valid() ? "simulate" : "invalid", { immediate });
   }
 
   /** The inputs whose ranges, steps and options are the API's. */
@@ -41,7 +52,7 @@ export class Controls {
   }
 
   bind() {
-    const simulate = (immediate) => () => this.valid() && this.onChange("simulate", { immediate });
+    const simulate = (immediate) => () => this.simulate(immediate);
     $("preset").addEventListener("change", () => {
       const preset = this.presets.get($("preset").value);
       const severity = preset?.default_severity_pct ?? meta.severity.default;
@@ -54,7 +65,7 @@ export class Controls {
     $("reference").addEventListener("change", () => { this.describeReference(); simulate(true)(); });
     for (const id of ["side", "hip", "reading", "max-steps"]) $(id).addEventListener("change", simulate(true));
     for (const input of $("gait-inputs").querySelectorAll("input")) input.addEventListener("change", simulate(true));
-    for (const id of ["phases", "other-leg", "heat-unit"]) {
+    for (const id of ["phases", "other-leg", "heat-unit", "show-grf", "show-timeline"]) {
       $(id).addEventListener("change", () => this.onChange("view", { immediate: true }));
     }
   }
@@ -72,25 +83,30 @@ export class Controls {
     fill($("reference"), groups.map((g) => group(g, g === "children" ? "Children, by walking speed" : "Adults")));
   }
 
+  /** Whether every number input is in range; each one that is not is named in the form's message. */
   valid() {
     const inputs = [...document.querySelectorAll("#controls input[type=number]")];
-    let ok = true;
+    const problems = [];
     for (const input of inputs) {
       const good = input.checkValidity() && input.value !== "";
       input.setAttribute("aria-invalid", String(!good));
-      ok &&= good;
+      if (good) continue;
+      const label = (input.labels?.[0]?.textContent || input.getAttribute("aria-label") || input.id).trim();
+      const range = `between ${input.min} and ${input.max}`;
+      problems.push(`${label} must be ${input.value === "" ? "given, " : ""}${range}`);
     }
-    $("form-error").textContent = ok ? "" : "Some inputs are out of range: fix the fields marked in red.";
-    return ok;
+    $("form-error").textContent = problems.length ? `Not simulated, out of range: ${problems.join("; ")}.` : "";
+    return !problems.length;
   }
 
   showSeverity() {
     const preset = this.presets.get($("preset").value);
     const value = Number($("severity").value);
-    $("severity-out").textContent = `${value} %`;
     const paper = meta.paper_severity_pct;
-    $("severity").setAttribute("aria-valuetext", `${value} percent${value === paper ? ", the paper's case" : ""}`);
     const normal = !preset || preset.name === "normal";
+    $("severity-out").textContent = normal ? "not used" : `${value} %`;
+    $("severity").setAttribute("aria-valuetext", normal ? "not used for the normal gait"
+      : `${value} percent${value === paper ? ", the paper's case" : ""}`);
     $("severity").disabled = normal;
     $("severity-note").textContent = normal ? "No severity for the normal gait."
       : `${meta.severity.min} % = normal, ${paper} % = the paper's case, `
@@ -132,10 +148,13 @@ export class Controls {
       hip: $("hip").value,
       phases: $("phases").value,
       otherLeg: $("other-leg").checked,
+      showGrf: $("show-grf").checked,
+      showTimeline: $("show-timeline").checked,
       heatUnit: $("heat-unit").value,
       gait,
       maxSteps: Number($("max-steps").value),
       custom: this.custom.get(),
+      model: this.model ? this.model.read() : base.model,
     };
   }
 
@@ -156,12 +175,16 @@ export class Controls {
     pick("phases", state.phases);
     pick("heat-unit", state.heatUnit);
     $("other-leg").checked = state.otherLeg;
+    $("show-grf").checked = state.showGrf;
+    $("show-timeline").checked = state.showTimeline;
     for (const input of $("gait-inputs").querySelectorAll("input")) input.value = String(state.gait[input.dataset.gait]);
     pick("reading", state.gait.step_length_reading);
     $("max-steps").value = String(state.maxSteps);
     this.custom.set(state.custom);
+    this.model?.write(state.model);
     this.showSeverity();
-    const changed = JSON.stringify(state.gait) !== JSON.stringify(defaults().gait);
-    if (state.custom.length || changed) $("advanced").open = true;
+    const changed = state.custom.length || Object.keys(state.model).length
+      || JSON.stringify(state.gait) !== JSON.stringify(defaults().gait);
+    if (changed) $("advanced").open = true;
   }
 }

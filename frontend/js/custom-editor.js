@@ -24,18 +24,29 @@ function setBounds(input, kind) {
 }
 
 export class CustomEditor {
-  /** @param {(rows) => void} onChange  called with the valid modifiers after an edit */
-  constructor(onChange) {
+  /**
+   * @param {() => void} onChange  called after every edit (the form validates)
+   * @param {(joint, action, side) => number|null} capFor  a torque cap that changes nothing yet (N·m)
+   */
+  constructor(onChange, capFor) {
     this.list = $("custom-list");
     this.onChange = onChange;
+    this.capFor = capFor;
     $("custom-add").addEventListener("click", () => {
-      const kind = meta.modifier_kinds[0];
-      const value = kind.max === null ? kind.min : (kind.min + kind.max) / 2;
+      // a new modifier starts neutral (all strength kept): the user then weakens what they mean to
+      const kind = kindOf("strength");
       this.set([...this.get(), { joint: meta.joints[0], action: meta.actions[0], side: meta.default_side,
-        kind: kind.name, value }]);
+        kind: kind.name, value: kind.max }]);
       this.list.lastElementChild?.querySelector("select")?.focus();
-      this.onChange(this.get());
+      this.onChange();
     });
+  }
+
+  /** A value that leaves the muscle as it is: all strength kept, or a cap at its normal-gait peak. */
+  neutral(kind, joint, action, side) {
+    if (kind === "strength") return String(kindOf(kind).max);
+    const cap = this.capFor(joint, action, side);
+    return cap === null ? "" : String(cap);
   }
 
   row(m, index) {
@@ -44,7 +55,13 @@ export class CustomEditor {
       "aria-label": `Modifier ${n} value`, required: true });
     setBounds(value, kindOf(m.kind));
     const remove = el("button", { type: "button", class: "small", "aria-label": `Remove modifier ${n}`,
-      onclick: () => { this.set(this.get().filter((_, i) => i !== index)); this.onChange(this.get()); } }, "✕");
+      onclick: () => {
+        this.set(this.get().filter((_, i) => i !== index));
+        // keep the focus here: the row now in this place, else the one before, else the Add button
+        const rows = this.list.querySelectorAll(".custom-row button");
+        (rows[index] || rows[index - 1] || $("custom-add")).focus();
+        this.onChange();
+      } }, "✕");
     const pairs = (list) => list.map((v) => [v, v]);
     const row = el("div", { class: "custom-row", role: "group", "aria-label": `Modifier ${n}` },
       select("joint", pairs(meta.joints), m.joint, `Modifier ${n} joint`),
@@ -53,8 +70,12 @@ export class CustomEditor {
       select("kind", meta.modifier_kinds.map((k) => [k.name, kindLabel(k)]), m.kind, `Modifier ${n} kind`),
       value, remove);
     row.addEventListener("change", (event) => {
-      if (event.target.dataset.field === "kind") setBounds(value, kindOf(event.target.value));
-      if (this.valid()) this.onChange(this.get());
+      if (event.target.dataset.field === "kind") {
+        setBounds(value, kindOf(event.target.value));
+        const m = this.get()[index];
+        value.value = this.neutral(m.kind, m.joint, m.action, m.side);
+      }
+      this.onChange();
     });
     return row;
   }
@@ -65,14 +86,6 @@ export class CustomEditor {
       const field = (name) => row.querySelector(`[data-field="${name}"]`);
       return { joint: field("joint").value, action: field("action").value, side: field("side").value,
         kind: field("kind").value, value: Number(field("value").value) };
-    });
-  }
-
-  valid() {
-    return [...this.list.querySelectorAll("input")].every((input) => {
-      const ok = input.checkValidity() && input.value !== "";
-      input.setAttribute("aria-invalid", String(!ok));
-      return ok;
     });
   }
 

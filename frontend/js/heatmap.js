@@ -37,10 +37,16 @@ export function renderHeatmap(node, comparison, unit) {
   }
   const z = deviationMatrix(comparison, unit);
   const limit = Math.max(1e-9, ...z.flat().filter((v) => v !== null).map(Math.abs));
-  const text = z.map((row) => row.map((v) => (v === null ? "" : `${v > 0 ? "+" : ""}${v.toFixed(1)}`)));
+  const label = (digits) => z.map((row) => row.map((v) =>
+    (v === null ? "" : `${v > 0 ? "+" : ""}${v.toFixed(digits)}`)));
+  // numbers in the cells where they fit (about 0.6 em per character): one decimal, else whole numbers, else
+  // on hover only
+  const cell = (node.clientWidth - layout.margin.l - layout.margin.r - 60) / phases.length;
+  const fits = (t) => cell > 0.6 * (size - 1) * Math.max(...t.flat().map((x) => x.length)) + 6;
+  const text = [label(1), label(0)].find(fits) || null;
   const trace = {
     type: "heatmap", x: phases, y: meta.joints.map((j) => j[0].toUpperCase() + j.slice(1)), z, text,
-    texttemplate: "%{text}", textfont: { size: size - 1 }, zmin: -limit, zmax: limit, zmid: 0,
+    texttemplate: text ? "%{text}" : "", textfont: { size: size - 1 }, zmin: -limit, zmax: limit, zmid: 0,
     colorscale: DIVERGING, xgap: 2, ygap: 2, meta: "deviation",
     colorbar: { title: { text: unit === "sd" ? "SD" : "°" }, thickness: 12 },
     customdata: meta.joints.map(() => meta.phases.map((p) => p.long_name)),

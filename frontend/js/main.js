@@ -1,6 +1,7 @@
 // Bootstrap: load what the API accepts (GET /api/meta), presets and references, restore the state from the
 // URL, wire the controls to the simulation runner and the views.
 
+import { renderAbout } from "./about.js";
 import { api } from "./api.js";
 import { atlasFromSearch, stateAtCell, withAtlas } from "./atlas-state.js";
 import { AtlasView } from "./atlas.js";
@@ -11,8 +12,11 @@ import { downloadCSV, downloadJSON, downloadPNG } from "./downloads.js";
 import { resizeAll } from "./plot-base.js";
 import { LatestRunner } from "./latest.js";
 import { meta, setMeta } from "./meta.js";
+import { ModelOptions, modelSchema } from "./model-options.js";
 import { referenceCurves } from "./reference.js";
-import { fromSearch, normalBody, simulateBody, toSearch } from "./state.js";
+import { defaults, fromSearch, normalBody, simulateBody, simulationKey, toSearch } from "./state.js";
+import { markOutdated } from "./stale.js";
+import { watchOverflow } from "./scroll-hint.js";
 import { renderError } from "./status.js";
 import { StickFigure } from "./stick-figure.js";
 import { SweepView } from "./sweep-view.js";
@@ -21,8 +25,10 @@ import { renderEmpty, renderResult, traceLabels } from "./view.js";
 const page = {
   state: null, // from the URL once GET /api/meta has answered
   result: null,
+  shown: null, // {key, label} of the result drawn: its simulation inputs and its name
   presets: new Map(),
   normals: new Map(), // normalBody JSON → cycle legs of the model's normal gait
+  normalResults: new Map(), // normalBody JSON → the normal gait's analysis (About the model, its cycle)
   timings: [], // ms from a request (e.g. slider release) to the plots drawn
 };
 let controls;
@@ -35,9 +41,14 @@ let busyTimer = null;
 // For tests and the curious: the state, the last result and the measured timings.
 window.pathogait = page;
 
-function syncURL() {
+let restoring = false; // a Back/Forward navigation is being applied: no new history entries
+
+/** The URL follows the state; a deliberate change (`push`) is a history entry of its own, so Back undoes it. */
+function syncURL(push = false) {
   const search = `?${withAtlas(toSearch(page.state), page.state.atlas)}`;
-  if (search !== location.search) history.replaceState(null, "", search);
+  if (search === location.search || restoring) return;
+  if (push) history.pushState(null, "", search);
+  else history.replaceState(null, "", search);
 }
 
 function setBusy(busy) {
@@ -57,13 +68,17 @@ function setBusy(busy) {
   busyTimer = setInterval(tick, 500);
 }
 
-/** The model's normal gait for the state's gait parameters, when the simulation itself has no cycle. */
-async function fetchNormal(state, signal) {
+/** The analysis of the model's normal gait for the state's inputs (a server-cached request), kept per body. */
+async function normalAnalysis(state) {
   const key = JSON.stringify(normalBody(state));
-  if (!page.normals.has(key)) {
-    const normal = await api.simulate(normalBody(state), signal);
-    page.normals.set(key, normal.cycle?.legs || null);
-  }
+  if (!page.normalResults.has(key)) page.normalResults.set(key, await api.simulate(normalBody(state)));
+  return page.normalResults.get(key);
+}
+
+/** The model's normal gait for the state's gait parameters, when the simulation itself has no cycle. */
+async function fetchNormal(state) {
+  const key = JSON.stringify(normalBody(state));
+  if (!page.normals.has(key)) page.normals.set(key, (await normalAnalysis(state)).cycle?.legs || null);
   return page.normals.get(key);
 }
 
@@ -79,6 +94,8 @@ const refsOf = (state) => referenceCurves(state.reference, state.hip).catch(() =
 async function show(result, state, info) {
   const receivedAt = performance.now();
   page.result = result;
+  page.shown = { key: simulationKey(state), label: traceLabels(state, page.presets).pathological };
+  markOutdated(null);
   rememberNormal(state, result);
   const normal = result.cycle ? null : normalOf(state);
   const refs = result.reference_curves ? null : await refsOf(state);
@@ -91,6 +108,21 @@ async function show(result, state, info) {
   document.body.dataset.renders = String(Number(document.body.dataset.renders) + 1);
   document.body.dataset.lastMs = ms.toFixed(0);
   if (!result.cycle && normal === undefined) fillInNormal(result, state);
+  refreshAbout();
+}
+
+/** Fill "About the model" with the numbers of the normal gait, when it is open. */
+async function refreshAbout() {
+  if (!$("about").open) return;
+  const state = page.state;
+  const isNormal = page.result && state.preset === "normal" && !state.custom.length;
+  let normal = null;
+  try {
+    normal = isNormal ? page.result : await normalAnalysis(state);
+  } catch {
+    // the panel then says that its numbers are not available
+  }
+  if (page.state === state) renderAbout($("about-body"), normal);
 }
 
 /** Fetch the normal gait in the background and redraw if the result is still the one shown. */
@@ -109,26 +141,80 @@ const runner = new LatestRunner({
   run: (state, signal) => api.simulate(simulateBody(state), signal),
   onResult: (result, state, info) => show(result, state, info),
   onError: (error) => {
-    renderError($("status"), error);
-    if (error.field) markField(error.field);
+    const node = error.field ? fieldControl(error.field) : null;
+    node?.setAttribute("aria-invalid", "true");
+    renderError($("status"), error, node ? controlLabel(node) : null);
+    markOutdated("the current inputs could not be simulated (see the message above)", page.shown?.label);
   },
   onBusy: setBusy,
 });
 
-/** Point at the input an API error names (gait.speed → #gait-speed, pathology.severity → #severity). */
-function markField(field) {
-  const id = field.startsWith("gait.") ? `gait-${field.slice(5)}` : field.split(".").pop();
-  const node = $(id) || (field === "max_steps" ? $("max-steps") : null);
-  node?.setAttribute("aria-invalid", "true");
+/** The page's input an API error names (gait.speed → #gait-speed, pathology.custom.0.strength → the first
+ * modifier's value), or null when the field is none of the page's inputs. */
+function fieldControl(field) {
+  const parts = field.split(".");
+  if (parts[0] === "gait") return $(`gait-${parts[1]}`);
+  if (parts[0] === "pathology" && parts[1] === "custom" && parts.length > 2) {
+    return document.querySelectorAll(".custom-row [data-field=value]")[Number(parts[2])] || null;
+  }
+  if (parts[0] === "pathology") return $(parts[1] || "") || null;
+  if (parts[0] === "model") {
+    const last = parts.at(-1);
+    return /^\d+$/.test(last) ? $(`model-${parts.at(-2)}-${last}`) : $(`model-${last}`);
+  }
+  return { max_steps: $("max-steps"), reference: $("reference"), hip: $("hip") }[field] || null;
 }
 
-/** An input changed: "simulate" (a new request), "view" (redraw the result shown) or "url" (state only). */
+function controlLabel(node) {
+  return (node.labels?.[0]?.textContent || node.getAttribute("aria-label") || node.id).trim();
+}
+
+/**
+ * An input changed: "simulate" (a new request), "view" (redraw the result shown), "url" (state only) or
+ * "invalid" (a field out of range: nothing sent, the result shown is outdated). `immediate` marks a
+ * deliberate change (a select, a slider release), which gets its own history entry.
+ */
 function onControlChange(what, { immediate }) {
+  if (what === "invalid") {
+    if (page.shown) {
+      markOutdated("the current inputs have a field out of range and were not simulated", page.shown.label);
+    }
+    return;
+  }
   page.state = { ...controls.read(page.state), sweep: sweep.inputs() };
   sweep.setMax(maxSeverity(page.state));
-  syncURL();
+  sweep.follow(page.state);
+  page.state = { ...page.state, sweep: sweep.inputs() };
+  if (immediate) syncURL(true);
   if (what === "simulate") runner.schedule(page.state, { immediate });
   else if (what === "view" && page.result) redraw();
+}
+
+/** A torque cap (N·m) that changes nothing yet: the largest moment of that muscle group in the model's normal
+ * gait shown (moments are extensor-positive), rounded up; null without a normal gait cycle. */
+function neutralCap(joint, action, side) {
+  const normal = page.result?.cycle?.normal?.[side] || normalOf(page.state)?.[side];
+  const moment = normal?.[`${joint}_moment_nm`];
+  if (!moment) return null;
+  const sign = action === "extensor" ? 1 : -1;
+  return Math.ceil(Math.max(0, ...moment.map((m) => sign * m)));
+}
+
+/** Back or Forward: show the state of that history entry. */
+function onPopState() {
+  restoring = true;
+  try {
+    page.state = fromSearch(location.search);
+    controls.write(page.state);
+    page.state = { ...controls.read(page.state), sweep: page.state.sweep };
+    sweep.setInputs(page.state.sweep, page.presets.get(page.state.preset)?.max_severity_pct ?? 100);
+    sweep.follow(page.state);
+    applyProjector();
+  } finally {
+    restoring = false;
+  }
+  if (page.shown?.key !== simulationKey(page.state)) runner.schedule(page.state, { immediate: true });
+  else if (page.result) redraw();
 }
 
 /** Redraw the result shown (a display-only input changed). */
@@ -142,7 +228,16 @@ function bindButtons() {
   $("cancel").addEventListener("click", () => {
     runner.cancel();
     $("busy-text").textContent = page.result ? "Cancelled: the previous result is shown" : "Cancelled";
+    if (page.shown && page.shown.key !== simulationKey(page.state)) {
+      markOutdated("the simulation of the current inputs was cancelled", page.shown.label);
+    }
   });
+  let resizing = null; // heat-map numbers and phase labels depend on the plots' width
+  window.addEventListener("resize", () => {
+    clearTimeout(resizing);
+    resizing = setTimeout(() => page.result && redraw(), 250);
+  });
+  $("about").addEventListener("toggle", refreshAbout);
   $("download-json").addEventListener("click", () => page.result && downloadJSON(page.state, page.result));
   $("download-csv").addEventListener("click", () => downloadCSV(page.state).catch((e) => renderError($("status"), e)));
   $("copy-link").addEventListener("click", async () => {
@@ -157,7 +252,7 @@ function bindButtons() {
   $("projector").addEventListener("click", () => {
     page.state = { ...page.state, projector: !page.state.projector };
     applyProjector();
-    syncURL();
+    syncURL(true);
     onControlChange("view", { immediate: true });
     sweep.draw();
     requestAnimationFrame(resizeAll);
@@ -168,6 +263,11 @@ function bindButtons() {
   $("png-sweep-gps").addEventListener("click", () => png($("plot-sweep-gps"), "Sagittal GPS vs severity", "sweep_gps"));
   $("png-sweep-effort").addEventListener("click", () =>
     png($("plot-sweep-effort"), "Control effort vs severity", "sweep_effort"));
+  $("png-sweep-gvs").addEventListener("click", () =>
+    png($("plot-sweep-gvs"), "GVS vs the model's normal gait, by severity", "sweep_gvs"));
+  $("png-sweep-change").addEventListener("click", () =>
+    png($("plot-sweep-change"), "Effort change from the model's normal gait, by severity", "sweep_effort_change"));
+  $("png-grf").addEventListener("click", () => png($("plot-grf"), "Normal ground reaction on the stance foot", "grf"));
   return (spec) => png($(`plot-${spec.id}`), plotTitle(spec, page.state), spec.id);
 }
 
@@ -194,13 +294,12 @@ async function boot() {
     return;
   }
   page.state = fromSearch(location.search);
-  controls = new Controls(onControlChange);
+  controls = new Controls(onControlChange, neutralCap);
   stick = new StickFigure();
   sweep = new SweepView({
     getState: () => page.state,
-    onOpen: (severity) => {
-      page.state = { ...page.state, severity };
-      controls.write(page.state);
+    onOpen: (state) => {
+      controls.write({ ...page.state, severity: state.severity, custom: state.custom });
       onControlChange("simulate", { immediate: true });
       $("plots").scrollIntoView({ behavior: "smooth" });
     },
@@ -209,8 +308,15 @@ async function boot() {
   applyProjector();
   for (const p of presets) page.presets.set(p.name, p);
   controls.setOptions(presets, references);
+  const modelFields = await modelSchema();
+  controls.setModel(new ModelOptions(modelFields, () => controls.simulate(true)));
+  if (!modelFields) page.state = { ...page.state, model: {} }; // this server takes none: never send them
   controls.write(page.state);
   page.state = { ...controls.read(page.state), sweep: page.state.sweep };
+  // on a phone the comparison inputs fold away (unless set), so that the plots follow the slider closely
+  const standard = defaults();
+  const comparing = ["reference", "hip", "phases", "otherLeg"].some((k) => page.state[k] !== standard[k]);
+  if (matchMedia("(max-width: 600px)").matches && !comparing) $("comparison").open = false;
   sweep.setInputs(page.state.sweep, maxSeverity(page.state));
   sweep.ran = page.state.sweep.run;
   sweep.concurrency = Math.max(1, Math.min(4, health.workers || 2));
@@ -238,6 +344,8 @@ async function boot() {
   await atlas.draw();
   atlas.bindClicks();
   syncURL();
+  window.addEventListener("popstate", onPopState);
+  watchOverflow(document.querySelectorAll(".card"));
   await renderEmpty(page.state, page.presets, "Simulating…", await refsOf(page.state));
   runner.schedule(page.state, { immediate: true });
   if (page.state.sweep.run) sweep.run();

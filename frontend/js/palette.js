@@ -21,8 +21,9 @@ export const STYLE = {
   humanToeOff: { color: "#555555", width: 1.5, dash: "dot" },
 };
 
-/** Physical legs in the stick figure. */
-export const LEG_COLOUR = { right: OKABE_ITO.blue, left: OKABE_ITO.orange };
+/** Physical legs in the stick figure: colours no plot uses for a series (blue is the normal gait,
+ * vermillion/orange the simulated one). */
+export const LEG_COLOUR = { right: OKABE_ITO.green, left: OKABE_ITO.black };
 
 /** Diverging scale for deviations (blue below the reference, vermillion above), white at zero. */
 export const DIVERGING = [
@@ -34,4 +35,9 @@ export const DIVERGING = [
 /** Plot font size in px; larger on a projector. */
 export function plotFontSize() {
   return document.documentElement.classList.contains("projector") ? 17 : 12;
+}
+
+/** Height (px) of one row of phase labels above a cycle plot (font plotFontSize() − 2, with line spacing). */
+export function phaseRowPx() {
+  return Math.ceil(1.4 * (plotFontSize() - 2));
 }

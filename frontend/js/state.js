@@ -3,6 +3,7 @@
 // come from GET /api/meta (meta.js); only the page's own inputs (phase timing, heat-map unit, sweep) are here.
 
 import { meta, values } from "./meta.js";
+import { formatModel, modelBody, parseModel } from "./model-state.js";
 
 /** Short URL keys of the gait fields (a field without one is spelled out). */
 const URL_KEYS = { step_length: "sl", speed: "vp", clearance: "hm", knee_bias: "sigma" };
@@ -24,10 +25,13 @@ export function defaults() {
     hip: meta.default_hip,
     phases: PHASE_TIMINGS[0],
     otherLeg: false,
+    showGrf: false, // plot the stance foot's normal reaction
+    showTimeline: false, // a failed walk with a cycle: the whole walk on a time axis instead
     gait: { ...Object.fromEntries(meta.gait.map((f) => [f.name, f.default])),
       step_length_reading: meta.default_step_length_reading },
     maxSteps: meta.max_steps.default,
     custom: [],
+    model: {}, // model assumptions the user changed (model-state.js)
     heatUnit: HEAT_UNITS[0],
     sweep: { from: meta.severity.min, to: meta.paper_severity_pct, step: 10, run: false },
     projector: false,
@@ -78,9 +82,12 @@ export function fromSearch(search) {
     hip: oneOf(q.get("hip"), values(meta.hip_options), base.hip),
     phases: oneOf(q.get("phases"), PHASE_TIMINGS, base.phases),
     otherLeg: q.get("other") === "1",
+    showGrf: q.get("grf") === "1",
+    showTimeline: q.get("tl") === "1",
     gait,
     maxSteps: Math.round(number(q.get("steps"), ...within(meta.max_steps), base.maxSteps)),
     custom: q.getAll("mod").map(parseModifier).filter(Boolean).slice(0, meta.max_custom),
+    model: parseModel(q),
     heatUnit: oneOf(q.get("heat"), HEAT_UNITS, base.heatUnit),
     sweep: {
       from: number(q.get("sw_from"), ...severity, base.sweep.from),
@@ -102,10 +109,13 @@ export function toSearch(state) {
   q.set("hip", state.hip);
   q.set("phases", state.phases);
   if (state.otherLeg) q.set("other", "1");
+  if (state.showGrf) q.set("grf", "1");
+  if (state.showTimeline) q.set("tl", "1");
   for (const f of gaitFields()) q.set(f.urlKey, String(state.gait[f.name]));
   q.set("reading", state.gait.step_length_reading);
   q.set("steps", String(state.maxSteps));
   for (const m of state.custom) q.append("mod", formatModifier(m));
+  formatModel(q, state.model);
   q.set("heat", state.heatUnit);
   q.set("sw_from", String(state.sweep.from));
   q.set("sw_to", String(state.sweep.to));
@@ -128,6 +138,7 @@ export function simulateBody(state) {
     reference: state.reference,
     hip: state.hip,
     max_steps: state.maxSteps,
+    ...modelBody(state.model),
   };
 }
 

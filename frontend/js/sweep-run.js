@@ -5,6 +5,7 @@
 
 import { api } from "./api.js";
 import { meta } from "./meta.js";
+import { modelBody } from "./model-state.js";
 import { simulateBody } from "./state.js";
 
 /** The severities from `from` to `to` by `step` (at most as many as a sweep takes, `to` always included). */
@@ -46,7 +47,7 @@ export async function runPoints(state, severities, { concurrency = 2, signal, on
 export async function threshold(state, severities, signal) {
   const out = await api.sweep({
     preset: state.preset, side: state.side, severities, gait: { ...state.gait },
-    reference: state.reference, hip: state.hip, max_steps: state.maxSteps,
+    reference: state.reference, hip: state.hip, max_steps: state.maxSteps, ...modelBody(state.model),
   }, signal);
   return { points: out.points, threshold: out.threshold };
 }

@@ -2,13 +2,17 @@
 
 import { $, fmt } from "./dom.js";
 import { meta } from "./meta.js";
-import { runPoints, severityList, threshold } from "./sweep-run.js";
+import { pointBody, runPoints, severityList, threshold } from "./sweep-run.js";
 import { renderSweepPlots } from "./sweep-plots.js";
+import { renderSweepTable } from "./sweep-table.js";
+
+/** What a sweep depends on: the simulation request without severity and custom modifiers. */
+const sweepKey = (state) => JSON.stringify(pointBody(state, 0));
 
 export class SweepView {
   /**
    * @param {() => object} getState  the page state
-   * @param {(severity: number) => void} onOpen  show one severity in the main view
+   * @param {(state: object) => void} onOpen  show this state (one point of the sweep) in the main view
    * @param {() => void} onInputs  a sweep input changed (the URL follows)
    */
   constructor({ getState, onOpen, onInputs }) {
@@ -16,6 +20,7 @@ export class SweepView {
     this.points = [];
     this.threshold = null;
     this.controller = null;
+    this.state = null; // the page state the points were simulated for
     this.concurrency = 2;
     this.ran = false;
     $("sweep-run").addEventListener("click", () => this.run());
@@ -65,10 +70,38 @@ export class SweepView {
     else bar.value = done;
   }
 
-  /** Redraw the plots and the threshold sentence; resolves when the plots are drawn. */
+  /** The page state of one point: the sweep's own inputs at that severity, without custom modifiers. */
+  pointState(severity) {
+    return { ...this.state, severity, custom: [] };
+  }
+
+  /** Clear the sweep if `state` asks for other simulations than its points (preset, side, gait, …). */
+  follow(state) {
+    if (this.state && sweepKey(this.state) !== sweepKey(state)) {
+      this.clear("The sweep was cleared: its inputs changed (preset, side, reference, gait or model). Run it again.");
+    }
+  }
+
+  clear(text) {
+    this.controller?.abort();
+    this.controller = null;
+    this.points = [];
+    this.threshold = null;
+    this.state = null;
+    this.ran = false;
+    this.progress(0, 1);
+    this.setBusy(false, text);
+    this.draw();
+    this.onInputs();
+  }
+
+  /** Redraw the plots, the table and the threshold sentence; resolves when the plots are drawn. */
   draw() {
     const max = this.maxSeverity ?? meta.paper_severity_pct;
-    const drawn = renderSweepPlots($("plot-sweep-gps"), $("plot-sweep-effort"), this.points, this.threshold, max);
+    const nodes = { gps: $("plot-sweep-gps"), gvs: $("plot-sweep-gvs"), effort: $("plot-sweep-effort"),
+      change: $("plot-sweep-change") };
+    const drawn = renderSweepPlots(nodes, this.points, this.threshold, max);
+    renderSweepTable($("sweep-table"), this.points, (p) => this.onOpen(this.pointState(p.severity_pct)));
     const t = this.threshold;
     let text = "";
     if (t) {
@@ -87,6 +120,7 @@ export class SweepView {
     const state = this.getState();
     const severities = this.severities();
     this.ran = true;
+    this.state = state;
     this.onInputs();
     this.controller = new AbortController();
     this.points = [];
@@ -128,10 +162,10 @@ export class SweepView {
 
   /** A click on a sweep point opens that severity in the main view (call once the plots exist). */
   bindClicks() {
-    for (const id of ["plot-sweep-gps", "plot-sweep-effort"]) {
+    for (const id of ["plot-sweep-gps", "plot-sweep-gvs", "plot-sweep-effort", "plot-sweep-change"]) {
       $(id).on?.("plotly_click", (event) => {
         const x = event.points?.[0]?.x;
-        if (Number.isFinite(x)) this.onOpen(x);
+        if (this.state && Number.isFinite(x)) this.onOpen(this.pointState(x));
       });
     }
   }

@@ -26,21 +26,38 @@ Evaluate = Callable[[list[AnalysisRequest]], list[dict]]
 def summarise(out: dict) -> dict:
     """Summary of one :func:`~pathogait.analysis.analyse` result (metrics None without a gait cycle).
 
-    sagittal_gps_deg: sagittal GPS against the reference (deg); effort_abs_impulse_nms: ∫|τ| dt over the cycle
-    per joint of the cycle's leg and their total (N m s); step_time_s: half the stride time (s).
+    sagittal_gps_deg: sagittal GPS against the reference (deg); gvs_normal_deg: GVS per joint against the
+    model's normal gait (deg); effort_abs_impulse_nms: ∫|τ| dt over the cycle per joint of the cycle's leg and
+    their total (N m s); effort_change_pct: its change from the model's normal gait per joint and in total (%);
+    step_time_s: half the stride time (s).
     """
     side = out["input"]["side"]
-    effort = None
+    effort = change = None
     if out["effort"] is not None:
-        per_joint = {joint: windows["cycle"]["abs_impulse_nms"] for joint, windows in out["effort"][side].items()}
+        windows = out["effort"][side]
+        per_joint = {joint: w["cycle"]["abs_impulse_nms"] for joint, w in windows.items()}
         effort = {**per_joint, "total": sum(per_joint.values())}
+        change = _effort_change(windows)
+    normal = None if out["comparison"] is None else out["comparison"]["model_normal"]
     return {
         "severity_pct": out["severity_pct"], "status": out["status"], "message": out["message"],
         "walking": out["status"] in WALKING,
         "sagittal_gps_deg": None if out["comparison"] is None else out["comparison"]["reference"]["sagittal_gps"],
+        "gvs_normal_deg": None if normal is None else {j: v["gvs"] for j, v in normal["joints"].items()},
         "effort_abs_impulse_nms": effort,
+        "effort_change_pct": change,
         "step_time_s": None if out["spatiotemporal"] is None else out["spatiotemporal"]["step_time_s"],
     }
+
+
+def _effort_change(windows: dict) -> dict:
+    """∫|τ| dt change from the model's normal gait (%) per joint and in total (None where normal is zero)."""
+    out = {joint: w["change_from_normal_pct"] for joint, w in windows.items()}
+    if any(v is None or v <= -100 for v in out.values()):  # a normal impulse of zero cannot be recovered
+        return {**out, "total": None}
+    total = sum(w["cycle"]["abs_impulse_nms"] for w in windows.values())
+    normal = sum(w["cycle"]["abs_impulse_nms"] / (1 + w["change_from_normal_pct"] / 100) for w in windows.values())
+    return {**out, "total": 100 * (total / normal - 1) if normal > 0 else None}
 
 
 def evaluate_point(request: AnalysisRequest, data_dir=None) -> dict:
