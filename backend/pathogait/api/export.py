@@ -24,7 +24,11 @@ def cycle_columns(out: dict) -> dict[str, list]:
 
 def cycle_csv(out: dict) -> str:
     """The columns of :func:`cycle_columns` as CSV text (only the header ``percent`` without a cycle)."""
-    columns = cycle_columns(out) or {"percent": []}
+    return columns_csv(cycle_columns(out) or {"percent": []})
+
+
+def columns_csv(columns: dict[str, list]) -> str:
+    """Equal-length columns as CSV text: a header row of their names, then one row per sample."""
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
     writer.writerow(columns)

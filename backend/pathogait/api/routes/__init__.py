@@ -2,8 +2,8 @@
 
 from fastapi import APIRouter
 
-from pathogait.api.routes import meta, simulate, sweep
+from pathogait.api.routes import fit, meta, score, simulate, sweep
 
 api_router = APIRouter(prefix="/api")
-for module in (meta, simulate, sweep):
+for module in (meta, simulate, sweep, score, fit):
     api_router.include_router(module.router)

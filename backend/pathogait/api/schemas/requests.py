@@ -11,6 +11,7 @@ from typing import Annotated, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
 from pathogait.analysis.request import AnalysisRequest
+from pathogait.clinical.measured import MeasuredCycle, measured_cycle
 from pathogait.clinical.norms import HIP_OPTIONS
 from pathogait.clinical.pathology import ACTIONS, MuscleModifier
 from pathogait.clinical.presets import PRESETS
@@ -145,3 +146,43 @@ class SweepIn(_Common):
         """The common request; the sweep sets each severity."""
         return AnalysisRequest(gait=self.gait.to_core(), preset=self.preset, side=self.side,
                                reference=self.reference, hip=self.hip, max_steps=self.max_steps)
+
+
+#: Longest column accepted by the schema; the core then requires 101 or 51 rows and names the column.
+MAX_MEASURED_ROWS = 1000
+_Column = list[float | None]
+
+
+def _measured_column(description: str, required: bool = True):
+    return Field(... if required else None, max_length=MAX_MEASURED_ROWS, description=description)
+
+
+class CurvesIn(_Strict):
+    """One averaged measured cycle, the CSV's columns (README, "A measured gait"); null = an empty cell."""
+
+    percent: _Column = _measured_column("0…100 % of the cycle on 101 rows (1 % apart) or 51 rows (2 % apart)")
+    hip_flexion_deg: _Column = _measured_column("hip flexion (deg, + flexion)")
+    knee_flexion_deg: _Column = _measured_column("knee flexion (deg, + flexion)")
+    ankle_dorsiflexion_deg: _Column = _measured_column("ankle dorsiflexion (deg, + dorsiflexion)")
+    hip_moment_nm_kg: _Column | None = _measured_column("internal hip moment (N m/kg, + extensor)", False)
+    knee_moment_nm_kg: _Column | None = _measured_column("internal knee moment (N m/kg, + extensor)", False)
+    ankle_moment_nm_kg: _Column | None = _measured_column("internal ankle moment (N m/kg, + plantarflexor)", False)
+
+    def to_core(self) -> MeasuredCycle:
+        """The validated :class:`~pathogait.clinical.measured.MeasuredCycle` (PathogaitError naming the column)."""
+        return measured_cycle(self.model_dump(exclude_none=True))
+
+
+class ScoreIn(_Strict):
+    """POST /api/score: a measured cycle scored against a human reference like a simulation."""
+
+    curves: CurvesIn
+    reference: str = _Common.model_fields["reference"]
+    hip: Literal[HIP_OPTIONS] = _Common.model_fields["hip"]
+
+
+class FitIn(_Strict):
+    """POST /api/fit: the closest simulated severity of every preset to a measured cycle."""
+
+    curves: CurvesIn
+    side: Literal[SIDES] = Field(_CORE.side, description="the measured leg, simulated as the affected one")

@@ -12,13 +12,14 @@ import json
 
 from starlette.concurrency import run_in_threadpool
 
-from pathogait.analysis import sweep
+from pathogait.analysis import fit, sweep
 from pathogait.analysis.request import AnalysisRequest
 from pathogait.api.schemas.responses import TIMEOUT
 from pathogait.api.services import worker as jobs
 from pathogait.api.services.cache import ResultCache
 from pathogait.api.services.pool import CallTimeout, WorkerPool
 from pathogait.api.services.worker import encode
+from pathogait.clinical.measured import MeasuredCycle
 from pathogait.clinical.norms import load_norms
 
 
@@ -52,30 +53,47 @@ async def _analysis_body(pool: WorkerPool, request: AnalysisRequest, data_dir) -
         return encode(timeout_result(request, exc)), False
 
 
-async def _point(pool: WorkerPool, cache: ResultCache, request: AnalysisRequest, data_dir) -> dict:
-    """One sweep point: the summary of the request's analysis, from (and into) the /api/simulate cache."""
+async def cached_analysis(pool: WorkerPool, cache: ResultCache, request: AnalysisRequest, data_dir) -> dict:
+    """The request's analysis (decoded), from (and into) the /api/simulate cache."""
     (body, _), _ = await cache.get_or_compute(cache_key("simulate", request.canonical()),
                                               lambda: _analysis_body(pool, request, data_dir),
                                               keep=lambda value: value[1])
-    return sweep.summarise(json.loads(body))
+    return json.loads(body)
+
+
+def _bridge(loop: asyncio.AbstractEventLoop, one):
+    """A blocking ``evaluate(requests)`` for a thread: ``one(request)`` for each, gathered on ``loop``."""
+    async def batch(requests: list[AnalysisRequest]) -> list:
+        return list(await asyncio.gather(*(one(r) for r in requests)))
+
+    return lambda requests: asyncio.run_coroutine_threadsafe(batch(requests), loop).result()
 
 
 async def severity_sweep(pool: WorkerPool, cache: ResultCache, base: AnalysisRequest, severities: list[float],
                          data_dir) -> tuple[bytes, bool]:
     """The sweep's orchestration runs in a thread; each of its analyses is a cached pool call."""
-    loop = asyncio.get_running_loop()
+    async def point(request: AnalysisRequest) -> dict:
+        return sweep.summarise(await cached_analysis(pool, cache, request, data_dir))
 
-    async def batch(requests: list[AnalysisRequest]) -> list[dict]:
-        return list(await asyncio.gather(*(_point(pool, cache, r, data_dir) for r in requests)))
-
-    def evaluate(requests: list[AnalysisRequest]) -> list[dict]:
-        return asyncio.run_coroutine_threadsafe(batch(requests), loop).result()
-
+    evaluate = _bridge(asyncio.get_running_loop(), point)
     await check_reference(base, data_dir)
     async with pool.admission():
         out = await run_in_threadpool(sweep.sweep, base, severities, data_dir=data_dir, evaluate=evaluate)
     statuses = [p["status"] for p in out["points"] + out["threshold"]["probes"]]
     return encode({"input": sweep_input(base, severities), **out}), TIMEOUT not in statuses
+
+
+async def closest_pathology(pool: WorkerPool, cache: ResultCache, measured: MeasuredCycle, base: AnalysisRequest,
+                            data_dir, budget_s: float) -> dict:
+    """:func:`pathogait.analysis.fit.fit` in a thread, one admission for the whole search, each analysis a
+    cached pool call; past ``budget_s`` it stops evaluating and says so."""
+    async def angles(request: AnalysisRequest):
+        return fit.walking_angles(await cached_analysis(pool, cache, request, data_dir))
+
+    evaluate = _bridge(asyncio.get_running_loop(), angles)
+    tie_deg = await run_in_threadpool(fit.tie_threshold_deg, data_dir)
+    async with pool.admission():
+        return await run_in_threadpool(fit.fit, measured, base, evaluate, tie_deg, budget_s)
 
 
 def sweep_input(base: AnalysisRequest, severities: list[float]) -> dict:
