@@ -7,7 +7,7 @@ search between the best grid point's neighbours down to ``REFINE_TOLERANCE_PCT``
 there; a severity that does not walk counts as infinitely far). The ``normal`` preset is its one gait.
 Presets whose best distances lie within ``tie_deg`` of the closest are reported as not told apart from it.
 Evaluation is pluggable (``evaluate`` maps requests to their analyses' angle cycles, None without a walking
-cycle; it is called from one thread per preset) so that the server can run the analyses on its workers
+cycle, NOT_EVALUATED when out of time; it is called from one thread per preset) so that the server can run the analyses on its workers
 through its cache.
 """
 
@@ -31,9 +31,11 @@ from pathogait.engine.results import WALKING_STATUSES
 COARSE_POINTS = 13
 REFINE_TOLERANCE_PCT = 1.0
 _GOLDEN = (math.sqrt(5) - 1) / 2
+#: What ``evaluate`` answers for a request it did not run (out of time): the search is then incomplete.
+NOT_EVALUATED = "not evaluated"
 
 Angles = dict[str, np.ndarray]
-Evaluate = Callable[[list[AnalysisRequest]], list["Angles | None"]]
+Evaluate = Callable[[list[AnalysisRequest]], list["Angles | str | None"]]
 
 
 def tie_threshold_deg(data_dir=None) -> float:
@@ -75,8 +77,11 @@ class _Search:
                 return [self.seen.get(s, math.inf) for s in severities]
             cycles = self.evaluate([replace(self.base, preset=self.preset, severity_pct=s) for s in new])
             for s, angles in zip(new, cycles):
-                self.seen[s] = math.inf if angles is None else distance_deg(angles, self.measured)
-        return [self.seen[s] for s in severities]
+                if angles is NOT_EVALUATED:
+                    self.complete = False
+                else:
+                    self.seen[s] = math.inf if angles is None else distance_deg(angles, self.measured)
+        return [self.seen.get(s, math.inf) for s in severities]
 
     def golden(self, lo: float, hi: float) -> None:
         """Golden-section search of [lo, hi] down to REFINE_TOLERANCE_PCT (pairs of probes evaluated together)."""
@@ -93,9 +98,9 @@ class _Search:
                 fb = self.distances([_severity(b, hi)])[0]
 
     def result(self) -> dict:
-        best = min(self.seen, key=lambda s: (self.seen[s], s))
+        best = min(self.seen, key=lambda s: (self.seen[s], s), default=None)
         walking = sorted(s for s, d in self.seen.items() if math.isfinite(d))
-        distance = self.seen[best]
+        distance = math.inf if best is None else self.seen[best]
         return {"preset": self.preset, "title": PRESETS[self.preset].title,
                 "severity_pct": best if math.isfinite(distance) else None,
                 "distance_deg": distance if math.isfinite(distance) else None,
@@ -140,13 +145,13 @@ def fit(measured: MeasuredCycle, base: AnalysisRequest, evaluate: Evaluate, tie_
                                     if r["distance_deg"] is not None and r["distance_deg"] - best < tie_deg]
     complete = all(r["complete"] for r in rows)
     if best is None:
-        note = "no preset walks at any severity tried: nothing to compare"
+        note = "no walking gait was found" + ("" if complete else " before the time limit") + ": nothing to compare"
     elif ties:
         note = (f"{rows[0]['preset']} and {', '.join(ties)} are within {tie_deg:.2f}° of each other: "
                 "the measured gait cannot tell them apart")
     else:
         note = f"{rows[0]['preset']} is closest, by more than {tie_deg:.2f}° over the next preset"
-    if not complete:
+    if not complete and best is not None:
         note += "; the time limit stopped the search early (distances are the best found so far)"
     return {"side": base.side, "ranking": rows, "ties": ties, "tie_deg": tie_deg, "complete": complete,
             "note": note}

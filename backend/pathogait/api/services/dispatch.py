@@ -86,11 +86,19 @@ async def severity_sweep(pool: WorkerPool, cache: ResultCache, base: AnalysisReq
 async def closest_pathology(pool: WorkerPool, cache: ResultCache, measured: MeasuredCycle, base: AnalysisRequest,
                             data_dir, budget_s: float) -> dict:
     """:func:`pathogait.analysis.fit.fit` in a thread, one admission for the whole search, each analysis a
-    cached pool call; past ``budget_s`` it stops evaluating and says so."""
-    async def angles(request: AnalysisRequest):
-        return fit.walking_angles(await cached_analysis(pool, cache, request, data_dir))
+    cached pool call, at most one per worker at a time; past ``budget_s`` none is started and the answer says
+    so (the search then lasts at most ``budget_s`` plus one simulation's wall-clock limit)."""
+    loop = asyncio.get_running_loop()
+    deadline, slots = loop.time() + budget_s, asyncio.Semaphore(pool.size)
 
-    evaluate = _bridge(asyncio.get_running_loop(), angles)
+    async def angles(request: AnalysisRequest):
+        async with slots:
+            if loop.time() > deadline:
+                return fit.NOT_EVALUATED
+            out = await cached_analysis(pool, cache, request, data_dir)
+        return fit.NOT_EVALUATED if out["status"] == TIMEOUT else fit.walking_angles(out)
+
+    evaluate = _bridge(loop, angles)
     tie_deg = await run_in_threadpool(fit.tie_threshold_deg, data_dir)
     async with pool.admission():
         return await run_in_threadpool(fit.fit, measured, base, evaluate, tie_deg, budget_s)
