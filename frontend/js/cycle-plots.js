@@ -24,6 +24,14 @@ export const CYCLE_PLOTS = [
 
 const PERCENT = Array.from({ length: 101 }, (_, i) => i);
 
+const decorators = [];
+/** Register {decorate(spec, data, layout, state), legend()} (both optional): run in registration order on
+ * each cycle plot before it is drawn, and their legend entries appended (pinned scenarios and the measured
+ * gait add traces; the moment range clips the y axis). */
+export function addPlotDecorator(decorator) {
+  decorators.push(decorator);
+}
+
 /** Title of a plot; the hip angle may be thigh inclination (adults' option). */
 export function plotTitle(spec, state) {
   return spec.id === "angle-hip" && state.hip === "thigh_inclination" ? "Thigh inclination" : spec.title;
@@ -92,6 +100,7 @@ export function renderCyclePlots(result, state, labels, normalCycle = null, note
     const annotations = [...deco.annotations];
     if (note) annotations.push(noteAnnotation(note));
     const layout = cycleLayout(spec.yTitle, { shapes: deco.shapes, annotations });
+    for (const d of decorators) d.decorate?.(spec, data, layout, state);
     return draw($(`plot-${spec.id}`), data, layout);
   });
   return Promise.all(jobs);
@@ -108,6 +117,7 @@ export function legendEntries(result, state, labels) {
   const missing = result && !result.cycle ? " (no gait cycle)" : "";
   entries.push({ kind: "pathological", text: labels.pathological + missing, style: STYLE.pathological });
   if (state.otherLeg) entries.push({ kind: "other-leg", text: labels.otherLeg, style: STYLE.otherLeg });
+  for (const d of decorators) entries.push(...(d.legend?.() || []));
   if (refs?.group === "children") {
     entries.push({ kind: "note", text: `Human moments: children, scaled to the model's ${MODEL_MASS_KG} kg` });
   } else if (refs) {

@@ -4,7 +4,7 @@ import { fill } from "./dom.js";
 import { STYLE } from "./palette.js";
 
 const SVG = "http://www.w3.org/2000/svg";
-const DASH = { solid: "", dash: "7 4", dot: "2 3", dashdot: "7 3 2 3" };
+const DASH = { solid: "", dash: "7 4", dot: "2 3", dashdot: "7 3 2 3", longdash: "11 4", longdashdot: "11 3 2 3" };
 
 function swatch(entry) {
   const svg = document.createElementNS(SVG, "svg");

@@ -3,13 +3,19 @@
 
 import { api } from "./api.js";
 import { Controls } from "./controls.js";
-import { buildPlotCards, plotTitle } from "./cycle-plots.js";
+import { addPlotDecorator, buildPlotCards, plotTitle } from "./cycle-plots.js";
 import { $ } from "./dom.js";
 import { downloadCSV, downloadJSON, downloadPNG } from "./downloads.js";
+import { FitView } from "./fit-view.js";
+import { MeasuredGait } from "./measured.js";
+import { MomentRange } from "./moment-range.js";
 import { resizeAll } from "./plot-base.js";
 import { LatestRunner } from "./latest.js";
+import { renderPrintInputs } from "./print-sheet.js";
 import { referenceCurves } from "./reference.js";
 import { fromSearch, normalBody, simulateBody, toSearch } from "./state.js";
+import { renderComparison } from "./scenario-summary.js";
+import { Scenarios } from "./scenarios.js";
 import { renderError } from "./status.js";
 import { StickFigure } from "./stick-figure.js";
 import { SweepView } from "./sweep-view.js";
@@ -25,6 +31,8 @@ const page = {
 let controls;
 let stick;
 let sweep;
+let scenarios; // pinned scenarios, the measured gait and the moment range: decorators of the cycle plots
+let measured;
 let busySince = 0;
 let busyTimer = null;
 
@@ -32,7 +40,7 @@ let busyTimer = null;
 window.pathogait = page;
 
 function syncURL() {
-  const search = `?${toSearch(page.state)}`;
+  const search = `?${toSearch(page.state)}${scenarios ? scenarios.search() : ""}`;
   if (search !== location.search) history.replaceState(null, "", search);
 }
 
@@ -80,6 +88,7 @@ async function show(result, state, info) {
   const refs = result.reference_curves ? null : await refsOf(state);
   if (page.result !== result) return;
   await renderResult(result, state, page.presets, stick, { normalCycle: normal ?? null, refs });
+  await drawComparison();
   const now = performance.now();
   const ms = now - info.requestedAt;
   page.timings.push({ ms, serverMs: receivedAt - info.requestedAt, drawMs: now - receivedAt,
@@ -123,7 +132,11 @@ function onControlChange(what, { immediate }) {
   page.state = { ...controls.read(page.state), sweep: sweep.inputs() };
   sweep.setMax(page.presets.get(page.state.preset)?.max_severity_pct ?? 100);
   syncURL();
-  if (what === "simulate") runner.schedule(page.state, { immediate });
+  if (what === "simulate") {
+    runner.schedule(page.state, { immediate });
+    scenarios?.refresh();
+    measured?.refresh();
+  }
   else if (what === "view" && page.result) redraw();
 }
 
@@ -132,6 +145,27 @@ async function redraw() {
   const result = page.result;
   const refs = result.reference_curves ? null : await refsOf(page.state);
   await renderResult(result, page.state, page.presets, stick, { normalCycle: normalOf(page.state) ?? null, refs });
+  await drawComparison();
+}
+
+/** The side-by-side summary and the case sheet's inputs, for the result shown, the pins and the measured gait. */
+function drawComparison() {
+  renderPrintInputs(page.state, page.presets, scenarios.pins, measured.gait, page.result?.reference_curves?.title);
+  return renderComparison({ result: page.result }, scenarios.pins, measured.gait, page.state.heatUnit);
+}
+
+/** A pin, the measured gait or the moment range changed: URL, plots and summary again. */
+function onCompareChange() {
+  syncURL();
+  if (page.result) redraw();
+}
+
+/** Make `state` the live scenario (a sweep point, a pinned scenario, a row of the fit) and simulate it. */
+function openState(state) {
+  page.state = { ...page.state, ...state };
+  controls.write(page.state);
+  onControlChange("simulate", { immediate: true });
+  $("plots").scrollIntoView({ behavior: "smooth" });
 }
 
 function bindButtons() {
@@ -178,12 +212,7 @@ async function boot() {
   stick = new StickFigure();
   sweep = new SweepView({
     getState: () => page.state,
-    onOpen: (severity) => {
-      page.state = { ...page.state, severity };
-      controls.write(page.state);
-      onControlChange("simulate", { immediate: true });
-      $("plots").scrollIntoView({ behavior: "smooth" });
-    },
+    onOpen: (severity) => openState({ severity }),
     onInputs: () => onControlChange("url", { immediate: true }),
   });
   applyProjector();
@@ -197,6 +226,12 @@ async function boot() {
     return;
   }
   for (const p of presets) page.presets.set(p.name, p);
+  scenarios = new Scenarios({ getState: () => page.state, presets: page.presets, onChange: onCompareChange,
+    onOpen: openState });
+  measured = new MeasuredGait({ getState: () => page.state, onChange: onCompareChange });
+  new FitView({ measured, getState: () => page.state, onOpen: openState });
+  for (const decorator of [scenarios, measured, new MomentRange(onCompareChange)]) addPlotDecorator(decorator);
+  window.matchMedia("print").addEventListener("change", () => requestAnimationFrame(resizeAll));
   controls.setOptions(presets, references);
   controls.write(page.state);
   page.state = { ...controls.read(page.state), sweep: page.state.sweep };
@@ -206,6 +241,7 @@ async function boot() {
   sweep.concurrency = Math.max(1, Math.min(4, health.workers || 2));
   await sweep.draw();
   sweep.bindClicks();
+  scenarios.load(location.search);
   syncURL();
   await renderEmpty(page.state, page.presets, "Simulating…", await refsOf(page.state));
   runner.schedule(page.state, { immediate: true });
