@@ -44,7 +44,7 @@ export function buildPlotCards(onPNG) {
     const heading = el("h3", { id: `title-${spec.id}` }, spec.title);
     const button = el("button", { type: "button", class: "small", onclick: () => onPNG(spec),
       "aria-label": `Download the ${spec.title.toLowerCase()} plot as PNG` }, "PNG");
-    const plot = el("div", { id: `plot-${spec.id}`, class: "plot", role: "img",
+    const plot = el("div", { id: `plot-${spec.id}`, class: "plot", role: "group", // "img" may not hold Plotly's buttons
       "aria-labelledby": `title-${spec.id}` });
     grid.append(el("figure", { class: "plot-card" }, el("figcaption", {}, heading, button), plot));
   }

@@ -34,11 +34,11 @@ export class FitView {
 
   render(answer) {
     const open = (row) => {
-      const state = { ...this.getState(), preset: row.preset, severity: row.severity_pct ?? 0, side: answer.side,
-        custom: [] };
+      // the severity slider holds whole percents: within the search's 1 % tolerance
+      const severity = Math.round(row.severity_pct ?? 0);
+      const state = { ...this.getState(), preset: row.preset, severity, side: answer.side, custom: [] };
       return el("button", { type: "button", class: "small", onclick: () => this.onOpen(state),
-        disabled: row.distance_deg === null, "aria-label": `Open ${row.title} at ${fmt(row.severity_pct, 0)} %` },
-      "Open");
+        disabled: row.distance_deg === null, "aria-label": `Open ${row.title} at ${severity} %` }, "Open");
     };
     const rows = answer.ranking.map((row) => [String(row.rank), row.title,
       row.preset === "normal" ? "–" : fmt(row.severity_pct, 1), fmt(row.distance_deg, 2),

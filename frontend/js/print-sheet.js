@@ -14,7 +14,7 @@ export function renderPrintInputs(state, presets, pins, measured, referenceTitle
       item("Gait", `SL ${g.step_length} m, Vp ${g.speed} m/s, Hm ${g.clearance} m, σ ${g.knee_bias} rad `
         + `(${g.step_length_reading}), at most ${state.maxSteps} steps`),
       item("Human reference", `${referenceTitle || state.reference}; hip as ${state.hip.replace("_", " ")}`),
-      pins.map((p, i) => item(`Pinned ${i + 1}`, p.label)),
+      pins.flatMap((p, i) => item(`Pinned ${i + 1}`, p.label)),
       measured ? item("Measured gait", measured.name) : null,
       item("Printed", new Date().toISOString().slice(0, 16).replace("T", " ") + " UTC"),
       item("Link", location.href)));
