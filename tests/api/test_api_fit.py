@@ -109,3 +109,11 @@ def test_a_fit_past_its_time_limit_answers_and_says_so(make_client, curves):
     body = r.json()
     assert not body["complete"] and "time limit" in body["note"]
     assert all(row["distance_deg"] is None for row in body["ranking"])
+
+
+def test_openapi_describes_the_measured_columns(client):
+    schema = client.get("/openapi.json").json()
+    assert {"/api/score", "/api/fit", "/api/references/{ref_id}/subjects/{subject}.csv"} <= set(schema["paths"])
+    columns = schema["components"]["schemas"]["CurvesIn"]["properties"]
+    assert columns["knee_flexion_deg"]["unit"] == "deg" and columns["hip_moment_nm_kg"]["unit"] == "N m/kg"
+    assert set(schema["components"]["schemas"]["CurvesIn"]["required"]) == {"percent", *ANGLE_COLUMNS}

@@ -153,20 +153,21 @@ MAX_MEASURED_ROWS = 1000
 _Column = list[float | None]
 
 
-def _measured_column(description: str, required: bool = True):
-    return Field(... if required else None, max_length=MAX_MEASURED_ROWS, description=description)
+def _measured_column(description: str, unit: str, required: bool = True):
+    return Field(... if required else None, max_length=MAX_MEASURED_ROWS, description=f"{description} ({unit})",
+                 json_schema_extra={"unit": unit})
 
 
 class CurvesIn(_Strict):
     """One averaged measured cycle, the CSV's columns (README, "A measured gait"); null = an empty cell."""
 
-    percent: _Column = _measured_column("0…100 % of the cycle on 101 rows (1 % apart) or 51 rows (2 % apart)")
-    hip_flexion_deg: _Column = _measured_column("hip flexion (deg, + flexion)")
-    knee_flexion_deg: _Column = _measured_column("knee flexion (deg, + flexion)")
-    ankle_dorsiflexion_deg: _Column = _measured_column("ankle dorsiflexion (deg, + dorsiflexion)")
-    hip_moment_nm_kg: _Column | None = _measured_column("internal hip moment (N m/kg, + extensor)", False)
-    knee_moment_nm_kg: _Column | None = _measured_column("internal knee moment (N m/kg, + extensor)", False)
-    ankle_moment_nm_kg: _Column | None = _measured_column("internal ankle moment (N m/kg, + plantarflexor)", False)
+    percent: _Column = _measured_column("0…100 of the cycle on 101 rows (1 % apart) or 51 rows (2 % apart)", "%")
+    hip_flexion_deg: _Column = _measured_column("hip flexion, + flexion", "deg")
+    knee_flexion_deg: _Column = _measured_column("knee flexion, + flexion", "deg")
+    ankle_dorsiflexion_deg: _Column = _measured_column("ankle dorsiflexion, + dorsiflexion", "deg")
+    hip_moment_nm_kg: _Column | None = _measured_column("internal hip moment, + extensor", "N m/kg", False)
+    knee_moment_nm_kg: _Column | None = _measured_column("internal knee moment, + extensor", "N m/kg", False)
+    ankle_moment_nm_kg: _Column | None = _measured_column("internal ankle moment, + plantarflexor", "N m/kg", False)
 
     def to_core(self) -> MeasuredCycle:
         """The validated :class:`~pathogait.clinical.measured.MeasuredCycle` (PathogaitError naming the column)."""
