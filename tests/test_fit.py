@@ -53,6 +53,18 @@ def test_a_stored_adult_is_a_valid_measured_cycle_on_both_grids(adults, subject)
     assert angles_only.moments is None
 
 
+@given(rows=st.sampled_from([101, 51]), data=st.data())
+@settings(max_examples=25, deadline=None)
+def test_any_cycle_within_the_limits_is_accepted_as_given(rows, data):
+    angle = st.floats(-ANGLE_LIMIT_DEG, ANGLE_LIMIT_DEG, allow_nan=False)
+    curves = {c: data.draw(st.lists(angle, min_size=rows, max_size=rows)) for c in ANGLE_COLUMNS}
+    percent = [100.0 * i / (rows - 1) for i in range(rows)]
+    cycle = measured_cycle({"percent": percent, **curves})
+    assert cycle.percent.tolist() == percent and cycle.moments is None
+    for column, joint in ANGLE_COLUMNS.items():
+        assert cycle.angles[joint].tolist() == curves[column]
+
+
 @pytest.mark.parametrize("column", ["percent", *ANGLE_COLUMNS])
 def test_a_wrong_length_names_the_column(subject, column):
     bad = {**subject, column: subject[column][:60]}

@@ -5,8 +5,11 @@ from __future__ import annotations
 
 import csv
 import io
+import json
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from pathogait.clinical.measured import ANGLE_COLUMNS, measured_cycle, score_measured, subject_columns
 from pathogait.clinical.norms import load_norms
@@ -117,3 +120,19 @@ def test_openapi_describes_the_measured_columns(client):
     columns = schema["components"]["schemas"]["CurvesIn"]["properties"]
     assert columns["knee_flexion_deg"]["unit"] == "deg" and columns["hip_moment_nm_kg"]["unit"] == "N m/kg"
     assert set(schema["components"]["schemas"]["CurvesIn"]["required"]) == {"percent", *ANGLE_COLUMNS}
+
+
+cells = st.one_of(st.none(), st.floats(allow_nan=True, allow_infinity=True), st.integers(-500, 500),
+                  st.text(max_size=4), st.booleans())
+
+
+@given(columns=st.dictionaries(st.sampled_from(["percent", *ANGLE_COLUMNS, "knee_moment_nm_kg", "other"]),
+                               st.one_of(st.lists(cells, max_size=110), cells), max_size=6),
+       keep=st.booleans())
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+def test_score_never_fails_on_any_columns(client, curves, columns, keep):
+    body = {"curves": {**(curves if keep else {}), **columns}}
+    r = client.post("/api/score", content=json.dumps(body), headers={"Content-Type": "application/json"})
+    assert r.status_code in (200, 422), r.text
+    if r.status_code == 422:
+        assert all(e["field"].startswith("curves") for e in r.json()["errors"]), r.text
