@@ -270,6 +270,8 @@ def test_axe_finds_no_wcag_a_or_aa_violation(page, server):
     page.click("#pin")
     pins_ready(page, 1)
     upload(page, "WBDS01.csv", example_csv(server))
+    page.click("#fit-run")
+    page.wait_for_function("document.getElementById('fit').dataset.state === 'done'", timeout=SIM_WAIT_MS)
     page.fill("#sweep-from", "0")
     page.fill("#sweep-to", "20")
     page.fill("#sweep-step", "10")
