@@ -92,17 +92,19 @@ def test_other_bad_fields_are_named(client, curves, route, body, field):
     assert r.status_code == 422 and r.json()["errors"][0]["field"] == field, r.text
 
 
-def test_fit_of_a_real_adult_reports_every_preset(client, curves):
+def test_fit_of_a_real_adult_reports_every_preset(make_client, curves):
     angles = {k: curves[k] for k in ("percent", *ANGLE_COLUMNS)}
-    r = client.post("/api/fit", json={"curves": angles})
+    with make_client(workers=2, cache_size=256) as c:  # its own cache: the shared client's stays as it was
+        r = c.post("/api/fit", json={"curves": angles})
+        health = c.get("/api/health").json()
     assert r.status_code == 200, r.text
     body = r.json()
     assert body["complete"] and {row["preset"] for row in body["ranking"]} == set(PRESETS)
     assert all(row["distance_deg"] > 0 for row in body["ranking"])
     assert [row["rank"] for row in body["ranking"]] == list(range(1, len(PRESETS) + 1))
     assert body["tie_deg"] > 0 and body["note"]
-    health = client.get("/api/health").json()
-    assert health["admitted"] == 0 and health["cache_entries"] > 0  # the analyses went through the cache
+    evaluated = sum(row["evaluated"] for row in body["ranking"])
+    assert health["admitted"] == 0 and health["cache_entries"] == evaluated  # every analysis went through the cache
 
 
 def test_a_fit_past_its_time_limit_answers_and_says_so(make_client, curves):

@@ -7,8 +7,8 @@ search between the best grid point's neighbours down to ``REFINE_TOLERANCE_PCT``
 there; a severity that does not walk counts as infinitely far). The ``normal`` preset is its one gait.
 Presets whose best distances lie within ``tie_deg`` of the closest are reported as not told apart from it.
 Evaluation is pluggable (``evaluate`` maps requests to their analyses' angle cycles, None without a walking
-cycle, NOT_EVALUATED when out of time; it is called from one thread per preset) so that the server can run the analyses on its workers
-through its cache.
+cycle, NOT_EVALUATED when out of time; it is called from one thread per preset) so that the server can run
+the analyses on its workers through its cache.
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from typing import Callable
 import numpy as np
 
 from pathogait.analysis.request import DEFAULT_REFERENCE, AnalysisRequest
-from pathogait.clinical.measured import MeasuredCycle, distance_deg
+from pathogait.clinical.measured import ANGLE_COLUMNS, MeasuredCycle, distance_deg
 from pathogait.clinical.norms import load_norms
 from pathogait.clinical.presets import PRESETS
 from pathogait.clinical.scores import normal_gps_distribution
@@ -49,9 +49,8 @@ def walking_angles(out: dict) -> Angles | None:
     """The angle curves (joint → deg) of an analysis' cycle, or None if it does not walk (or has no cycle)."""
     if out["status"] not in WALKING_STATUSES or out.get("cycle") is None:
         return None
-    leg = out["cycle"]["legs"][out["input"]["side"]]
-    return {"hip": np.asarray(leg["hip_flexion_deg"]), "knee": np.asarray(leg["knee_flexion_deg"]),
-            "ankle": np.asarray(leg["ankle_dorsiflexion_deg"])}
+    leg = out["cycle"]["legs"][out["input"]["side"]]  # the model's curves carry the measured columns' names
+    return {joint: np.asarray(leg[column]) for column, joint in ANGLE_COLUMNS.items()}
 
 
 def _severity(value: float, limit: float) -> float:
