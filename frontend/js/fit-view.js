@@ -3,6 +3,7 @@
 
 import { postJSON } from "./api.js";
 import { $, el, fill, fmt, table } from "./dom.js";
+import { fromSearch } from "./state.js";
 
 export class FitView {
   /** @param {{measured: import("./measured.js").MeasuredGait, getState: () => object,
@@ -36,7 +37,9 @@ export class FitView {
     const open = (row) => {
       // the severity slider holds whole percents: within the search's 1 % tolerance
       const severity = Math.round(row.severity_pct ?? 0);
-      const state = { ...this.getState(), preset: row.preset, severity, side: answer.side, custom: [] };
+      // the fit simulates the default gait parameters and step limit: open the gait that was fitted
+      const { gait, maxSteps } = fromSearch("");
+      const state = { ...this.getState(), preset: row.preset, severity, side: answer.side, custom: [], gait, maxSteps };
       return el("button", { type: "button", class: "small", onclick: () => this.onOpen(state),
         disabled: row.distance_deg === null, "aria-label": `Open ${row.title} at ${severity} %` }, "Open");
     };

@@ -19,7 +19,7 @@ export const ANGLE_COLUMNS = ["percent", "hip_flexion_deg", "knee_flexion_deg", 
 
 /**
  * Columns of a CSV text: header → values, a number per cell or null where a cell is empty or not a number
- * (the server then names its row). Separators: comma or semicolon; quotes around a header are dropped.
+ * (the server then names its row). Separators: comma or semicolon; quotes around a cell are dropped.
  */
 export function parseCSV(text) {
   const lines = text.replace(/^\uFEFF/, "").split(/\r?\n/).filter((line) => line.trim() !== "");
@@ -30,7 +30,7 @@ export function parseCSV(text) {
   lines.slice(1).forEach((line) => {
     const cells = line.split(separator);
     header.forEach((h, i) => {
-      const cell = (cells[i] ?? "").trim();
+      const cell = (cells[i] ?? "").trim().replace(/^"(.*)"$/, "$1");
       const value = Number(cell);
       columns[h].push(cell === "" || !Number.isFinite(value) ? null : value);
     });

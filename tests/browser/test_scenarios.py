@@ -213,6 +213,7 @@ def test_the_closest_simulated_pathology_table_opens_a_row(page, server, screens
     wait_rendered(page, 2)
     state = page.evaluate("window.pathogait.state")
     assert state["preset"] != "normal" and state["severity"] == round(float(rows[first][2]))
+    assert state["maxSteps"] == 40  # the fit's own step limit, not the page's 10
     assert page.errors == [], page.errors
 
 
