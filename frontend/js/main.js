@@ -6,14 +6,20 @@ import { api } from "./api.js";
 import { atlasFromSearch, stateAtCell, withAtlas } from "./atlas-state.js";
 import { AtlasView } from "./atlas.js";
 import { Controls } from "./controls.js";
-import { buildPlotCards, plotTitle } from "./cycle-plots.js";
+import { addPlotDecorator, buildPlotCards, plotTitle } from "./cycle-plots.js";
 import { $ } from "./dom.js";
 import { downloadCSV, downloadJSON, downloadPNG } from "./downloads.js";
+import { FitView } from "./fit-view.js";
+import { MeasuredGait } from "./measured.js";
+import { MomentRange } from "./moment-range.js";
 import { resizeAll } from "./plot-base.js";
 import { LatestRunner } from "./latest.js";
 import { meta, setMeta } from "./meta.js";
 import { ModelOptions, modelSchema } from "./model-options.js";
+import { renderPrintInputs } from "./print-sheet.js";
 import { referenceCurves } from "./reference.js";
+import { renderComparison } from "./scenario-summary.js";
+import { Scenarios } from "./scenarios.js";
 import { defaults, fromSearch, normalBody, simulateBody, simulationKey, toSearch } from "./state.js";
 import { markOutdated } from "./stale.js";
 import { watchOverflow } from "./scroll-hint.js";
@@ -35,6 +41,8 @@ let controls;
 let stick;
 let sweep;
 let atlas;
+let scenarios; // pinned scenarios, the measured gait and the moment range: decorators of the cycle plots
+let measured;
 let busySince = 0;
 let busyTimer = null;
 
@@ -45,7 +53,7 @@ let restoring = false; // a Back/Forward navigation is being applied: no new his
 
 /** The URL follows the state; a deliberate change (`push`) is a history entry of its own, so Back undoes it. */
 function syncURL(push = false) {
-  const search = `?${withAtlas(toSearch(page.state), page.state.atlas)}`;
+  const search = `?${withAtlas(toSearch(page.state), page.state.atlas)}${scenarios ? scenarios.search() : ""}`;
   if (search === location.search || restoring) return;
   if (push) history.pushState(null, "", search);
   else history.replaceState(null, "", search);
@@ -101,6 +109,7 @@ async function show(result, state, info) {
   const refs = result.reference_curves ? null : await refsOf(state);
   if (page.result !== result) return;
   await renderResult(result, state, page.presets, stick, { normalCycle: normal ?? null, refs });
+  await drawComparison();
   const now = performance.now();
   const ms = now - info.requestedAt;
   page.timings.push({ ms, serverMs: receivedAt - info.requestedAt, drawMs: now - receivedAt,
@@ -186,7 +195,11 @@ function onControlChange(what, { immediate }) {
   sweep.follow(page.state);
   page.state = { ...page.state, sweep: sweep.inputs() };
   if (immediate) syncURL(true);
-  if (what === "simulate") runner.schedule(page.state, { immediate });
+  if (what === "simulate") {
+    runner.schedule(page.state, { immediate });
+    scenarios?.refresh();
+    measured?.refresh();
+  }
   else if (what === "view" && page.result) redraw();
 }
 
@@ -222,6 +235,27 @@ async function redraw() {
   const result = page.result;
   const refs = result.reference_curves ? null : await refsOf(page.state);
   await renderResult(result, page.state, page.presets, stick, { normalCycle: normalOf(page.state) ?? null, refs });
+  await drawComparison();
+}
+
+/** The side-by-side summary and the case sheet's inputs, for the result shown, the pins and the measured gait. */
+function drawComparison() {
+  renderPrintInputs(page.state, page.presets, scenarios.pins, measured.gait, page.result?.reference_curves?.title);
+  return renderComparison({ result: page.result }, scenarios.pins, measured.gait, page.state.heatUnit);
+}
+
+/** A pin, the measured gait or the moment range changed: URL, plots and summary again. */
+function onCompareChange() {
+  syncURL();
+  if (page.result) redraw();
+}
+
+/** Make `state` the live scenario (a sweep point, a pinned scenario, a row of the fit) and simulate it. */
+function openState(state) {
+  page.state = { ...page.state, ...state };
+  controls.write(page.state);
+  onControlChange("simulate", { immediate: true });
+  $("plots").scrollIntoView({ behavior: "smooth" });
 }
 
 function bindButtons() {
@@ -298,15 +332,17 @@ async function boot() {
   stick = new StickFigure();
   sweep = new SweepView({
     getState: () => page.state,
-    onOpen: (state) => {
-      controls.write({ ...page.state, severity: state.severity, custom: state.custom });
-      onControlChange("simulate", { immediate: true });
-      $("plots").scrollIntoView({ behavior: "smooth" });
-    },
+    onOpen: (state) => openState({ severity: state.severity, custom: state.custom }),
     onInputs: () => onControlChange("url", { immediate: true }),
   });
   applyProjector();
   for (const p of presets) page.presets.set(p.name, p);
+  scenarios = new Scenarios({ getState: () => page.state, presets: page.presets, onChange: onCompareChange,
+    onOpen: openState });
+  measured = new MeasuredGait({ getState: () => page.state, onChange: onCompareChange });
+  new FitView({ measured, getState: () => page.state, onOpen: openState });
+  for (const decorator of [scenarios, measured, new MomentRange(onCompareChange)]) addPlotDecorator(decorator);
+  window.matchMedia("print").addEventListener("change", () => requestAnimationFrame(resizeAll));
   controls.setOptions(presets, references);
   const modelFields = await modelSchema();
   controls.setModel(new ModelOptions(modelFields, () => controls.simulate(true)));
@@ -343,6 +379,7 @@ async function boot() {
   atlas.setInputs(page.state.atlas);
   await atlas.draw();
   atlas.bindClicks();
+  scenarios.load(location.search);
   syncURL();
   window.addEventListener("popstate", onPopState);
   watchOverflow(document.querySelectorAll(".card"));

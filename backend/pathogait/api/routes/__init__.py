@@ -2,8 +2,8 @@
 
 from fastapi import APIRouter
 
-from pathogait.api.routes import atlas, meta, simulate, sweep
+from pathogait.api.routes import atlas, fit, meta, score, simulate, sweep
 
 api_router = APIRouter(prefix="/api")
-for module in (meta, simulate, sweep, atlas):
+for module in (meta, simulate, sweep, atlas, score, fit):
     api_router.include_router(module.router)
