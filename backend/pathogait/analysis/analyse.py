@@ -21,6 +21,7 @@ from pathogait.clinical.presets import build_pathology, knee_extension_peak_nm
 from pathogait.clinical.scores import compare_curves, compare_cycle, gps_percentile, scale_moments
 from pathogait.clinical.spatiotemporal import spatiotemporal
 from pathogait.clinical.stick_figure import stick_figure
+from pathogait.engine.contact import contact_block
 from pathogait.engine.options import SimulationOptions
 from pathogait.engine.results import SimulationResult
 from pathogait.engine.walk import simulate
@@ -34,8 +35,7 @@ JOINT_OF = {"hip_flexion_deg": "hip", "knee_flexion_deg": "knee", "ankle_dorsifl
 def pathology_for(request: AnalysisRequest, normal: SimulationResult) -> Pathology:
     """The request's preset at its severity plus the custom modifiers."""
     peak = knee_extension_peak_nm(normal) if normal.steps else None
-    base = build_pathology(request.preset, request.severity_pct, request.side,
-                           knee_bias_rad=request.gait.knee_bias_rad, knee_extension_peak=peak)
+    base = build_pathology(request.preset, request.severity_pct, request.side, knee_extension_peak=peak)
     return replace(base, modifiers=base.modifiers + tuple(request.custom))
 
 
@@ -58,10 +58,11 @@ def _effort_with_change(path: dict, normal: dict | None) -> dict:
 def analyse(request: AnalysisRequest, data_dir=None, params: BipedParameters = BipedParameters()) -> dict:
     """Simulate, normalise, compare; a walk that falls is reported with what was simulated."""
     reference = load_norms(request.reference, data_dir, hip=request.hip)
-    normal = normal_walk(request.gait, request.gains, request.max_steps)
+    normal = normal_walk(request.gait, request.gains, request.max_steps, request.contact)
     pathology = pathology_for(request, normal)
-    result = normal if pathology.is_normal else simulate(
-        request.gait, modifier=pathology, gains=request.gains, options=SimulationOptions(max_steps=request.max_steps))
+    options = SimulationOptions(max_steps=request.max_steps, contact=request.contact)
+    result = normal if pathology.is_normal else simulate(request.gait, modifier=pathology, gains=request.gains,
+                                                         options=options)
     side = request.side
     out = {
         "input": request.canonical(),
@@ -70,6 +71,7 @@ def analyse(request: AnalysisRequest, data_dir=None, params: BipedParameters = B
         "pathology": {"modifiers": [vars(m) for m in pathology.modifiers],
                       "knee_bias_rad": dict(pathology.knee_bias_rad)},
         **simulation_summary(result),
+        "contact": contact_block(result, request.contact),
         "normal": {"status": normal.status.value, "message": normal.message},
         "cycle": None, "cycle_note": None, "phases": None, "spatiotemporal": None, "effort": None,
         "comparison": None, "stick_figure": None,
@@ -80,7 +82,7 @@ def analyse(request: AnalysisRequest, data_dir=None, params: BipedParameters = B
     except PathogaitError as exc:
         out["cycle_note"] = exc.detail
         return out
-    normal_legs = normal_cycles(request.gait, request.gains, request.max_steps, side)
+    normal_legs = normal_cycles(request.gait, request.gains, request.max_steps, side, request.contact)
     cycle = legs[side]
     if not result.walking:
         out["cycle_note"] = "the last complete gait cycle before the walk failed"

@@ -9,6 +9,7 @@ from pathogait.clinical.pathology import MuscleModifier
 from pathogait.clinical.presets import PRESETS
 from pathogait.control.constraints import GaitParameters
 from pathogait.control.sliding_mode import ControllerGains
+from pathogait.engine.contact import CONTACT_MODELS, DEFAULT_CONTACT
 from pathogait.errors import PathogaitError
 from pathogait.vocabulary import SIDES
 
@@ -28,18 +29,20 @@ class AnalysisRequest:
     hip: str = "flexion"  # or "thigh_inclination" (adults only)
     max_steps: int = 40
     gains: ControllerGains = field(default_factory=ControllerGains)
+    contact: str = DEFAULT_CONTACT  # stance-foot contact model (pathogait.engine.contact)
 
     def __post_init__(self) -> None:
         if self.preset not in PRESETS:
             raise PathogaitError("preset", f"unknown preset {self.preset!r}; available: {', '.join(PRESETS)}")
         if self.side not in SIDES:
             raise PathogaitError("side", f"must be right or left, got {self.side!r}")
+        if self.contact not in CONTACT_MODELS:
+            raise PathogaitError("model.contact", f"must be one of {', '.join(CONTACT_MODELS)}, got {self.contact!r}")
 
     def canonical(self) -> dict:
         return {
             "gait": gait_dict(self.gait), "preset": self.preset, "severity_pct": self.severity_pct,
             "side": self.side, "custom": [vars(m) for m in self.custom], "reference": self.reference,
             "hip": self.hip, "max_steps": self.max_steps,
-            "gains": {"law": self.gains.law, "alpha": list(self.gains.alpha), "lam": list(self.gains.lam),
-                      "k": self.gains.k, "boundary": self.gains.boundary, "kd": self.gains.kd},
+            "model": {"contact": self.contact, "controller": self.gains.as_dict()},
         }

@@ -19,7 +19,8 @@ def model_phases(events: dict[str, float]) -> dict[str, tuple[float, float]]:
     The model has no double support, heel rise or opposite toe-off, so the five stance phases keep their
     human proportions of stance (standard boundaries × toe-off / 62 %); the swing phases are bounded by the
     model's own toe-off, feet-adjacent and tibia-vertical events (standard swing proportions where an event
-    is missing).
+    is missing, or where the tibia is vertical before the feet are adjacent — e.g. a leg hyperextended in
+    stance swings its shank past vertical early — so that no phase is empty).
     """
     toe_off = events["toe_off"]
     scale = toe_off / HUMAN_TOE_OFF_PCT
@@ -31,6 +32,7 @@ def model_phases(events: dict[str, float]) -> dict[str, tuple[float, float]]:
 
     adjacent = events.get("feet_adjacent", standard(75.0))
     vertical = events.get("tibia_vertical", standard(87.0))
-    vertical = max(vertical, adjacent)
+    if not toe_off < adjacent < vertical < 100.0:
+        adjacent, vertical = standard(75.0), standard(87.0)
     out.update({"ISw": (toe_off, adjacent), "MSw": (adjacent, vertical), "TSw": (vertical, 100.0)})
     return out

@@ -65,9 +65,11 @@ PRESETS = {
                "knee-extension torque of the affected leg capped at 16 % of the normal maximum"),
         Preset("poliomyelitis_hyperextension", "Poliomyelitis with stance-knee hyperextension",
                "The polio quadriceps cap with the affected knee hyperextended in stance (σ = −0.15 rad), the "
-               "compensation polio patients use: the model then needs markedly less knee and hip torque.",
+               "compensation polio patients use: the model then needs markedly less knee and hip torque. "
+               "Severity scales the quadriceps weakness; the knee is hyperextended at every severity above 0, "
+               "so each severity compares the compensation with poliomyelitis at the same weakness.",
                "§4.4, Fig. 5", True, 100.0 / (1 - POLIO_CAP_FRACTION),
-               "as poliomyelitis, and stance-knee bias −0.15 rad on the affected leg"),
+               "as poliomyelitis, and stance-knee bias −0.15 rad on the affected leg at every severity > 0"),
     )
 }
 
@@ -83,13 +85,15 @@ def _lerp(normal_value: float, paper_value: float, severity: float) -> float:
     return max(0.0, normal_value + severity * (paper_value - normal_value))
 
 
-def build_pathology(name: str, severity_pct: float, side: str = "right", *, knee_bias_rad: float = 0.2,
+def build_pathology(name: str, severity_pct: float, side: str = "right", *,
                     knee_extension_peak: float | None = None) -> Pathology:
     """The preset's :class:`Pathology` at ``severity_pct`` (0 = normal, 100 = paper) on ``side``.
 
-    ``knee_bias_rad`` is the gait's σ (the normal value the hyperextension preset moves from);
     ``knee_extension_peak`` (N m) is the normal gait's maximum knee-extension torque, needed by the polio
-    presets (see :func:`knee_extension_peak_nm`).
+    presets (see :func:`knee_extension_peak_nm`). The hyperextension preset sets σ = −0.15 rad on the affected
+    leg at every severity above 0 (the compensation is a posture, not a degree of weakness): moved linearly
+    with the cap instead, σ would pass through a straight stance knee at 50–70 %, where the model cannot
+    walk (docs/assumptions.md, "The hyperextension preset's severity axis").
     """
     preset = PRESETS.get(name)
     if preset is None:
@@ -114,5 +118,4 @@ def build_pathology(name: str, severity_pct: float, side: str = "right", *, knee
                          max_torque_nm=_lerp(knee_extension_peak, POLIO_CAP_FRACTION * knee_extension_peak, s))
     if name == "poliomyelitis":
         return Pathology((cap,))
-    sigma = knee_bias_rad + min(s, 1.0) * (POLIO_HYPEREXTENSION_SIGMA - knee_bias_rad)
-    return Pathology((cap,), ((side, sigma),))
+    return Pathology((cap,), ((side, POLIO_HYPEREXTENSION_SIGMA),))

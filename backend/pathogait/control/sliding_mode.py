@@ -33,18 +33,30 @@ from pathogait.physics.model import BipedParameters
 
 LAWS = ("slotine_li", "computed_torque")
 
+#: Accepted ranges (inclusive) of the gains, and their units: wide enough to let the controller fail on its own.
+GAIN_RANGES = {
+    "alpha": (0.5, 200.0),
+    "lam": (0.5, 200.0),
+    "k": (0.1, 1000.0),
+    "boundary": (0.001, 10.0),
+    "kd": (0.0, 500.0),
+}
+GAIN_UNITS = {"alpha": "1/s", "lam": "1/s", "k": "rad/s^2", "boundary": "rad/s", "kd": "1/s"}
+
 
 @dataclass(frozen=True)
 class ControllerGains:
-    """Gains of the sliding-mode law.
+    """Gains of the sliding-mode law (ranges and units: ``GAIN_RANGES``, ``GAIN_UNITS``).
 
     alpha (1/s): decay rates α1..α4 of γm and α5 of γl; lam (1/s): sliding-surface slopes Λ = diag(λ1..λ4);
     k (rad/s^2): switching gain K; boundary (rad/s): boundary-layer thickness Φ of sat(s/Φ);
     law: "slotine_li" or "computed_torque"; kd (1/s): damping of the Slotine–Li law, K_D = kd diag(M).
+    The defaults are the one set of assumptions of every preset, chosen by ``scripts/explore_assumptions.py``
+    (docs/assumptions.md): Λ = 25 1/s, the others as first chosen.
     """
 
     alpha: tuple[float, float, float, float, float] = (10.0, 10.0, 10.0, 10.0, 10.0)
-    lam: tuple[float, float, float, float] = (10.0, 10.0, 10.0, 10.0)
+    lam: tuple[float, float, float, float] = (25.0, 25.0, 25.0, 25.0)
     k: float = 20.0
     boundary: float = 0.1
     law: str = "slotine_li"
@@ -54,16 +66,31 @@ class ControllerGains:
         if self.law not in LAWS:
             raise PathogaitError("gains.law", f"must be one of {', '.join(LAWS)}, got {self.law!r}")
         for name, size in (("alpha", 5), ("lam", 4)):
-            values = tuple(float(v) for v in getattr(self, name))
-            if len(values) != size or not all(np.isfinite(v) and v > 0 for v in values):
-                raise PathogaitError(f"gains.{name}", f"must be {size} positive numbers, got {values!r}")
+            try:
+                values = tuple(float(v) for v in getattr(self, name))
+            except (TypeError, ValueError):
+                values = ()
+            if len(values) != size or not all(_within(name, v) for v in values):
+                lo, hi = GAIN_RANGES[name]
+                raise PathogaitError(f"gains.{name}", f"must be {size} numbers in [{lo:g}, {hi:g}] "
+                                                      f"{GAIN_UNITS[name]}, got {getattr(self, name)!r}")
             object.__setattr__(self, name, values)
-        if not (np.isfinite(self.kd) and self.kd >= 0):
-            raise PathogaitError("gains.kd", f"must be a non-negative number, got {self.kd!r}")
-        for name in ("k", "boundary"):
+        for name in ("k", "boundary", "kd"):
             value = getattr(self, name)
-            if not (np.isfinite(value) and value > 0):
-                raise PathogaitError(f"gains.{name}", f"must be a positive number, got {value!r}")
+            if not _within(name, value):
+                lo, hi = GAIN_RANGES[name]
+                raise PathogaitError(f"gains.{name}", f"must be a number in [{lo:g}, {hi:g}] {GAIN_UNITS[name]}, "
+                                                      f"got {value!r}")
+
+    def as_dict(self) -> dict:
+        """JSON-ready: law, alpha and lam as lists, k, boundary, kd."""
+        return {"law": self.law, "alpha": list(self.alpha), "lam": list(self.lam), "k": self.k,
+                "boundary": self.boundary, "kd": self.kd}
+
+
+def _within(name: str, value) -> bool:
+    lo, hi = GAIN_RANGES[name]
+    return isinstance(value, (int, float)) and bool(np.isfinite(value)) and lo <= value <= hi
 
 
 @dataclass(frozen=True)

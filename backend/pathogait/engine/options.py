@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from pathogait.engine.contact import CONTACT_MODELS, DEFAULT_CONTACT
 from pathogait.errors import PathogaitError
 from pathogait.vocabulary import SIDES
 
@@ -27,6 +28,9 @@ class SimulationOptions:
     without numba it falls back to "scipy", saying so in the message) or "scipy" (scipy ``solve_ivp``
     with ``method``, ``rtol``, ``atol``); compiled_rtol/compiled_atol: the compiled engine's tolerances on the full state,
     surface_rtol/surface_atol: on q alone, integrated on the sliding surface until a muscle limit binds;
+    contact: "pinned" (the paper's: the stance foot holds whatever the sign of its reaction; violations of
+    unilateral contact are reported) or "unilateral" (a negative normal reaction ends the walk,
+    :mod:`pathogait.engine.contact`);
     limit_watch_step_s: the compiled engine's largest step (s) on the surface while a limit could start to bind.
     A binding is found at the ends of steps, so an excursion beyond a limit that begins and ends within one
     step would go unseen: the torques' margin from the limits, m (N m), can dip by at most h² |m̈| / 8 within
@@ -58,12 +62,15 @@ class SimulationOptions:
     surface_rtol: float = 1e-8
     surface_atol: float = 1e-9
     limit_watch_step_s: float = 1e-3
+    contact: str = DEFAULT_CONTACT
 
     def __post_init__(self) -> None:
         if self.engine not in ENGINES:
             raise PathogaitError("engine", f"must be one of {', '.join(ENGINES)}, got {self.engine!r}")
         if not isinstance(self.max_steps, int) or not 1 <= self.max_steps <= 500:
             raise PathogaitError("max_steps", f"must be an integer in [1, 500], got {self.max_steps!r}")
+        if self.contact not in CONTACT_MODELS:
+            raise PathogaitError("contact", f"must be one of {', '.join(CONTACT_MODELS)}, got {self.contact!r}")
         if self.first_stance not in SIDES:
             raise PathogaitError("first_stance", f"must be 'right' or 'left', got {self.first_stance!r}")
 

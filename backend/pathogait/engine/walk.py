@@ -2,7 +2,9 @@
 
 Each step integrates ``M q̈ + C q̇ + G = T_applied`` from the controller's commanded torque (modified by an
 optional :class:`TorqueModifier`) until the swing tip reaches the ground going down. A failed walk is a
-result (status ``fell`` or ``failed`` with a cause), never an exception.
+result (status ``fell`` or ``failed`` with a cause), never an exception. ``SimulationOptions.contact`` says
+whether a pulling ground ends the walk (``unilateral``) or is only recorded (``pinned``,
+:mod:`pathogait.engine.contact`).
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from pathogait.control.actuation import TorqueLimits
 from pathogait.control.constraints import ConstraintTargets, GaitParameters, constrained_velocity, initial_configuration
 from pathogait.control.sliding_mode import ControllerGains
 from pathogait.engine.compiled import step as compiled
+from pathogait.engine.contact import friction_ratio
 from pathogait.engine.options import SimulationOptions
 from pathogait.engine.results import Failure, SimulationResult, Status, StepSummary, Trajectory
 from pathogait.engine.scipy_step import run_scipy_step
@@ -136,12 +139,13 @@ def _step(k, side, q0, dq0, targets, gait, modifier, params, gains, options, t_o
                     t_end, record)
     if x_tip < options.min_step_fraction * separation:
         raise StepStop("scuff", f"the swing tip scuffed the ground early (x = {x_tip:.3f} m)", t_end, record)
-    if np.min(record["grf"][:, 1]) < 0:
+    unilateral = options.contact == "unilateral"
+    if unilateral and np.min(record["grf"][:, 1]) < 0:
         i = int(np.argmin(record["grf"][:, 1]))
         raise StepStop("flight", f"the normal ground reaction became negative ({record['grf'][i, 1]:.1f} N): "
                     "the stance foot would leave the ground", float(record["t"][i] - t_offset), record)
     hit = impact(q, dq, params)
-    if hit.impulse[1] <= 0:
+    if unilateral and hit.impulse[1] <= 0:
         raise StepStop("impulse", f"the impact impulse has a non-positive normal component ({hit.impulse[1]:.3f} N s)",
                     t_end, record)
     if hit.trailing_foot_velocity[1] <= 0:
@@ -162,7 +166,7 @@ def _step(k, side, q0, dq0, targets, gait, modifier, params, gains, options, t_o
         max_tracking_error=tuple(float(v) for v in np.max(np.abs(record["error"]), axis=0)),
         peak_torque_nm=tuple(float(v) for v in np.max(np.abs(record["torque_applied"]), axis=0)),
         min_normal_force_n=float(np.min(grf[:, 1])),
-        max_friction_ratio=float(np.max(np.abs(grf[:, 0]) / np.maximum(grf[:, 1], 1e-9))),
+        max_friction_ratio=float(np.max(friction_ratio(grf))),
     )
     return record, summary, (hit.q, hit.dq)
 
