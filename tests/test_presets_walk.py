@@ -1,4 +1,8 @@
-"""Each preset at its paper severity: status, what the muscles delivered, and the paper's claims that hold."""
+"""Each preset at its paper severity: status, what the muscles delivered, and the paper's claims that hold.
+
+Under the default assumptions (pinned stance foot, Λ = 30 1/s; docs/assumptions.md) and, pinned as well, under
+the assumptions before it (unilateral contact, Λ = 10 1/s: ``BEFORE``).
+"""
 
 import numpy as np
 import pytest
@@ -8,11 +12,14 @@ from pathogait.analysis.normal import normal_walk
 from pathogait.analysis.request import AnalysisRequest
 from pathogait.analysis.sweep import sweep
 from pathogait.clinical.pathology import classify
+from pathogait.control.sliding_mode import ControllerGains
 from pathogait.engine.options import SimulationOptions
 from pathogait.engine.walk import simulate
 from pathogait.paper.claims import REPRODUCED, evaluate
 
 STEPS = 20
+#: The assumptions before the default of docs/assumptions.md: unilateral contact, Λ = 10 1/s.
+BEFORE = {"contact": "unilateral", "gains": ControllerGains(lam=(10.0,) * 4)}
 
 
 @pytest.fixture(scope="module")
@@ -54,21 +61,33 @@ def test_poliomyelitis_at_half_severity_walks_asymmetrically_with_a_flexed_stanc
     assert np.max(polio["cycle"]["legs"]["right"]["knee_moment_nm"]) <= cap + 1e-9
 
 
-def test_poliomyelitis_at_the_paper_severity_fails_and_says_why():
-    out = analyse(AnalysisRequest(preset="poliomyelitis", severity_pct=100, max_steps=STEPS))
-    assert out["status"] in ("fell", "failed")
-    assert out["failure"]["step"] >= 1 and out["failure"]["cause"] and out["failure"]["message"] in out["message"]
+def test_poliomyelitis_at_the_paper_severity_fails_and_says_why_under_the_assumptions_before():
+    out = analyse(AnalysisRequest(preset="poliomyelitis", severity_pct=100, max_steps=STEPS, **BEFORE))
+    assert out["status"] == "failed" and out["failure"]["cause"] == "diverged" and out["failure"]["step"] == 1
+    assert out["failure"]["message"] in out["message"]
 
 
-def test_hyperextension_loses_ground_contact_at_the_end_of_the_first_step():
-    out = analyse(AnalysisRequest(preset="poliomyelitis_hyperextension", severity_pct=100, max_steps=STEPS))
+def test_hyperextension_loses_ground_contact_at_the_end_of_the_first_step_under_the_assumptions_before():
+    out = analyse(AnalysisRequest(preset="poliomyelitis_hyperextension", severity_pct=100, max_steps=STEPS,
+                                  **BEFORE))
     assert out["status"] == "failed" and out["failure"]["cause"] == "flight" and out["failure"]["step"] == 1
+    assert out["contact"]["violated"] and out["contact"]["first_violation"]["step"] == 1
     # nothing is invented for a walk that never completed a cycle
     assert out["cycle"] is None and out["cycle_note"]
 
 
-def test_severity_sweep_finds_the_polio_threshold():
-    out = sweep(AnalysisRequest(preset="poliomyelitis", max_steps=STEPS), [0, 50, 100])
+@pytest.mark.parametrize("preset", ["poliomyelitis", "poliomyelitis_hyperextension"])
+def test_the_polio_presets_walk_at_the_paper_severity_under_the_default_and_say_what_the_ground_did(preset):
+    out = analyse(AnalysisRequest(preset=preset, severity_pct=100, max_steps=40))
+    assert out["status"] == "walking-converged" and len(out["cycle"]["knee_flexion_deg"]) == 101
+    c = out["contact"]
+    # the pinned foot was pulled down at times: a walk, and it says so
+    assert c["model"] == "pinned" and c["violated"] and c["min_normal_force_n"] < 0
+    assert 0 < c["negative_normal_share_pct"] < 50
+
+
+def test_severity_sweep_finds_the_polio_threshold_under_the_assumptions_before():
+    out = sweep(AnalysisRequest(preset="poliomyelitis", max_steps=STEPS, **BEFORE), [0, 50, 100])
     t = out["threshold"]
     assert [p["walking"] for p in out["points"]] == [True, True, False]
     assert 50 <= t["walkable_up_to_pct"] < t["fails_at_pct"] <= 100

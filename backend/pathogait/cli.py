@@ -8,6 +8,8 @@ import sys
 
 from pathogait.clinical.presets import PRESETS
 from pathogait.control.constraints import GaitParameters, StepLengthReading
+from pathogait.control.sliding_mode import GAIN_UNITS, LAWS, ControllerGains
+from pathogait.engine.contact import CONTACT_MODELS, DEFAULT_CONTACT
 from pathogait.errors import PathogaitError
 
 
@@ -28,12 +30,37 @@ def _add_gait_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print one JSON object")
 
 
+def _add_model_options(parser: argparse.ArgumentParser) -> None:
+    """The model's assumptions (contact model and controller), shared by simulate, compare and reproduce."""
+    g = ControllerGains()
+    parser.add_argument("--contact", choices=CONTACT_MODELS, default=DEFAULT_CONTACT,
+                        help="pinned: the stance foot holds whatever its reaction (the paper's, default); "
+                             "unilateral: a negative normal reaction ends the walk")
+    parser.add_argument("--law", choices=LAWS, default=g.law, help="controller law")
+    parser.add_argument("--alpha", type=float, nargs="+", default=list(g.alpha), metavar="A",
+                        help=f"decay rates α1..α5 ({GAIN_UNITS['alpha']}): 5 values, or one for all")
+    parser.add_argument("--lam", type=float, nargs="+", default=list(g.lam), metavar="L",
+                        help=f"sliding-surface slopes λ1..λ4 ({GAIN_UNITS['lam']}): 4 values, or one for all")
+    parser.add_argument("--k", type=float, default=g.k, help=f"switching gain K ({GAIN_UNITS['k']})")
+    parser.add_argument("--boundary", type=float, default=g.boundary,
+                        help=f"boundary layer Φ ({GAIN_UNITS['boundary']})")
+    parser.add_argument("--kd", type=float, default=g.kd, help=f"Slotine–Li damping kd ({GAIN_UNITS['kd']})")
+
+
+def _gains(args: argparse.Namespace) -> ControllerGains:
+    def spread(values: list[float], size: int) -> tuple[float, ...]:
+        return tuple(values * size) if len(values) == 1 else tuple(values)
+
+    return ControllerGains(alpha=spread(args.alpha, 5), lam=spread(args.lam, 4), k=args.k, boundary=args.boundary,
+                           law=args.law, kd=args.kd)
+
+
 def _request(args: argparse.Namespace, **extra):
     from pathogait.analysis.request import AnalysisRequest
 
     gait = GaitParameters(args.step_length, args.speed, args.clearance, args.knee_bias, args.step_length_reading)
     return AnalysisRequest(gait=gait, preset=args.preset, severity_pct=args.severity, side=args.side,
-                           max_steps=args.steps, **extra)
+                           max_steps=args.steps, gains=_gains(args), contact=args.contact, **extra)
 
 
 def _print_json(data) -> None:
@@ -49,6 +76,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         _print_json(out)
         return 0
     print(f"{out['preset']} at {out['severity_pct']:g} %: {out['status']} — {out['message']}")
+    print(contact_line(out["contact"]))
     g = out["gait"]
     print(f"gait: SL {g['step_length_m']} m ({g['step_length_reading']} reading), Vp {g['speed_m_s']} m/s, "
           f"Hm {g['clearance_m']} m, σ {g['knee_bias_rad']} rad; {len(out['steps'])} steps simulated")
@@ -61,6 +89,19 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         gvs = ", ".join(f"{j} {v['gvs']:.1f}°" for j, v in c["joints"].items())
         print(f"vs {c['reference']['title']}: GVS {gvs}; sagittal GPS {c['sagittal_gps']:.1f}°")
     return 0
+
+
+def contact_line(c: dict) -> str:
+    """The contact block in words."""
+    if c["min_normal_force_n"] is None:
+        return f"contact ({c['model']}): nothing simulated"
+    text = f"contact ({c['model']}): smallest normal reaction {c['min_normal_force_n']:.1f} N"
+    if c["violated"]:
+        first = c["first_violation"]
+        text += (f"; unilateral contact violated from step {first['step']} (t = {first['time_s']:.3f} s), "
+                 f"{c['negative_normal_share_pct']:.1f} % of stance with a pulling ground")
+    return text + (f"; friction ratio up to {c['max_friction_ratio']:.2f} "
+                   f"({c['friction_above_1_share_pct']:.1f} % of stance above 1)")
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
@@ -100,7 +141,8 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
 
     from pathogait.paper.reproduce import run_cases, write_outputs
 
-    verdicts = write_outputs(run_cases(side=args.side, max_steps=args.steps), Path(args.out))
+    cases = run_cases(side=args.side, max_steps=args.steps, gains=_gains(args), contact=args.contact)
+    verdicts = write_outputs(cases, Path(args.out))
     for v in verdicts:
         print(f"{v['section']:14s} {v['verdict']:15s} {v['claim']}")
     print(f"wrote {args.out}/REPORT.md")
@@ -113,14 +155,17 @@ def cmd_serve(args: argparse.Namespace) -> int:
     return run(host=args.host, port=args.port, workers=args.workers)
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The command-line parser of every subcommand."""
     parser = argparse.ArgumentParser(prog="pathogait", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     sim = sub.add_parser("simulate", help="simulate a gait (normal by default) and summarise it")
     _add_gait_options(sim)
+    _add_model_options(sim)
     sim.set_defaults(func=cmd_simulate)
     cmp_ = sub.add_parser("compare", help="compare a simulated gait cycle with a human reference")
     _add_gait_options(cmp_)
+    _add_model_options(cmp_)
     cmp_.add_argument("--reference", default="fukuchi2018-adults", help="reference dataset id (see references)")
     cmp_.add_argument("--hip", choices=["flexion", "thigh_inclination"], default="flexion",
                       help="compare the hip as flexion or as thigh inclination (adults only)")
@@ -132,13 +177,18 @@ def main(argv: list[str] | None = None) -> int:
     rep.add_argument("--out", required=True, help="output directory")
     rep.add_argument("--side", choices=["right", "left"], default="right", help="affected leg of the polio cases")
     rep.add_argument("--steps", type=int, default=40, help="maximum number of steps per case")
+    _add_model_options(rep)
     rep.set_defaults(func=cmd_reproduce)
     srv = sub.add_parser("serve", help="serve the dashboard and the REST API")
     srv.add_argument("--host", default=None, help="bind address (default from settings: 127.0.0.1)")
     srv.add_argument("--port", type=int, default=None, help="port (default from settings: 8000)")
     srv.add_argument("--workers", type=int, default=None, help="simulation worker processes (default: cores)")
     srv.set_defaults(func=cmd_serve)
-    args = parser.parse_args(argv)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
     try:
         return args.func(args)
     except PathogaitError as exc:

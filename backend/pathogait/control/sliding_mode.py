@@ -52,11 +52,11 @@ class ControllerGains:
     k (rad/s^2): switching gain K; boundary (rad/s): boundary-layer thickness Φ of sat(s/Φ);
     law: "slotine_li" or "computed_torque"; kd (1/s): damping of the Slotine–Li law, K_D = kd diag(M).
     The defaults are the one set of assumptions of every preset, chosen by ``scripts/explore_assumptions.py``
-    (docs/assumptions.md): Λ = 25 1/s, the others as first chosen.
+    (docs/assumptions.md): Λ = 30 1/s, the others as first chosen.
     """
 
     alpha: tuple[float, float, float, float, float] = (10.0, 10.0, 10.0, 10.0, 10.0)
-    lam: tuple[float, float, float, float] = (25.0, 25.0, 25.0, 25.0)
+    lam: tuple[float, float, float, float] = (30.0, 30.0, 30.0, 30.0)
     k: float = 20.0
     boundary: float = 0.1
     law: str = "slotine_li"

@@ -15,6 +15,8 @@ from pathogait.clinical.norms import HIP_OPTIONS
 from pathogait.clinical.pathology import ACTIONS, MuscleModifier
 from pathogait.clinical.presets import PRESETS
 from pathogait.control.constraints import GAIT_RANGES, GaitParameters, StepLengthReading
+from pathogait.control.sliding_mode import GAIN_RANGES, GAIN_UNITS, LAWS, ControllerGains
+from pathogait.engine.contact import CONTACT_MODELS
 from pathogait.vocabulary import JOINTS, SIDES
 
 #: SimulationOptions accepts 1..500 steps (tests pin the agreement).
@@ -27,6 +29,7 @@ MAX_SEVERITY_PCT = max(p.max_severity_pct for p in PRESETS.values())
 
 _CORE = AnalysisRequest()
 _GAIT = GaitParameters()
+_GAINS = ControllerGains()
 
 
 class _Strict(BaseModel):
@@ -102,8 +105,48 @@ class PathologyIn(_Strict):
         return check_severity(info.data["preset"], severity) if "preset" in info.data else severity
 
 
+def _gain(name: str, description: str, size: int | None = None):
+    """A gain's field: its default, range and unit from the core (``GAIN_RANGES``, ``GAIN_UNITS``)."""
+    lo, hi = GAIN_RANGES[name]
+    unit, default = GAIN_UNITS[name], getattr(_GAINS, name)
+    if size is None:
+        return Field(default, ge=lo, le=hi, description=f"{description} ({unit})", json_schema_extra={"unit": unit})
+    item = Annotated[float, Field(ge=lo, le=hi)]
+    return Field(list(default), min_length=size, max_length=size, description=f"{description} ({unit}), "
+                 f"{size} values in [{lo:g}, {hi:g}]", json_schema_extra={"unit": unit}), list[item]
+
+
+_ALPHA_FIELD, _ALPHA = _gain("alpha", "decay rates α1..α4 of the modified errors and α5 of the speed error", 5)
+_LAM_FIELD, _LAM = _gain("lam", "sliding-surface slopes Λ = diag(λ1..λ4)", 4)
+
+
+class ControllerIn(_Strict):
+    """The sliding-mode controller (paper §3.1; README "Controller law"); defaults: the one set of every preset."""
+
+    law: Literal[LAWS] = Field(_GAINS.law, description="slotine_li or computed_torque (identical when s = 0)")
+    alpha: _ALPHA = _ALPHA_FIELD
+    lam: _LAM = _LAM_FIELD
+    k: float = _gain("k", "switching gain K")
+    boundary: float = _gain("boundary", "boundary-layer thickness Φ of sat(s/Φ)")
+    kd: float = _gain("kd", "damping of the Slotine–Li law, K_D = kd diag(M)")
+
+    def to_core(self) -> ControllerGains:
+        return ControllerGains(alpha=tuple(self.alpha), lam=tuple(self.lam), k=self.k, boundary=self.boundary,
+                               law=self.law, kd=self.kd)
+
+
+class ModelIn(_Strict):
+    """The model's assumptions: the stance-foot contact and the controller."""
+
+    contact: Literal[CONTACT_MODELS] = Field(_CORE.contact, description="pinned: the stance foot holds whatever "
+                                             "the sign of its reaction (the paper's model; violations reported); "
+                                             "unilateral: a negative normal reaction ends the walk")
+    controller: ControllerIn = Field(default_factory=ControllerIn)
+
+
 class _Common(_Strict):
     gait: GaitIn = Field(default_factory=GaitIn)
+    model: ModelIn = Field(default_factory=ModelIn)
     reference: str = Field(_CORE.reference, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.-]+$",
                            description="human reference dataset id (GET /api/references)")
     hip: Literal[HIP_OPTIONS] = Field(_CORE.hip, description="compare the hip as flexion or thigh inclination "
@@ -120,7 +163,8 @@ class SimulateIn(_Common):
         p = self.pathology
         return AnalysisRequest(gait=self.gait.to_core(), preset=p.preset, severity_pct=p.severity, side=p.side,
                                custom=tuple(m.to_core() for m in p.custom), reference=self.reference,
-                               hip=self.hip, max_steps=self.max_steps)
+                               hip=self.hip, max_steps=self.max_steps, gains=self.model.controller.to_core(),
+                               contact=self.model.contact)
 
 
 class SweepIn(_Common):
@@ -144,4 +188,5 @@ class SweepIn(_Common):
     def to_core(self) -> AnalysisRequest:
         """The common request; the sweep sets each severity."""
         return AnalysisRequest(gait=self.gait.to_core(), preset=self.preset, side=self.side,
-                               reference=self.reference, hip=self.hip, max_steps=self.max_steps)
+                               reference=self.reference, hip=self.hip, max_steps=self.max_steps,
+                               gains=self.model.controller.to_core(), contact=self.model.contact)
