@@ -143,6 +143,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
 
     cases = run_cases(side=args.side, max_steps=args.steps, gains=_gains(args), contact=args.contact)
     verdicts = write_outputs(cases, Path(args.out))
+    print(f"assumptions: {verdicts[0]['assumptions']}" if verdicts else "no claim evaluated")
     for v in verdicts:
         print(f"{v['section']:14s} {v['verdict']:15s} {v['claim']}")
     print(f"wrote {args.out}/REPORT.md")

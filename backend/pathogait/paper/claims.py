@@ -163,18 +163,23 @@ CLAIMS = (
     Claim("polio_no_hyperextension", "§4.4", "we did not observe knee hyperextension during stance in the model "
           "response (σ keeps the knee flexed)", ("poliomyelitis",), _polio_no_hyperextension),
     Claim("polio_swing_flexion", "§4.4", "during the swing phase the model exhibits excessive knee and hip "
-          "flexion", ("normal", "poliomyelitis"), _polio_swing_flexion),
+          "flexion", ("normal", "poliomyelitis"), _polio_swing_flexion,
+          "the swing leg's path is set by the tip parabola and x_T = 2 x3 for every swing, so the capped knee cannot "
+          "add flexion there; the weakness shows as longer, alternating steps and in the torques instead"),
     Claim("polio_incomplete_extension", "§4.4", "the knee extension is incomplete during the terminal swing",
           ("normal", "poliomyelitis"), _polio_incomplete_extension),
     Claim("hyper_less_knee_torque", "§4.4, Fig. 5b", "a substantial control torque reduction at the knee joint "
-          "for negative sigma", ("poliomyelitis", "poliomyelitis_hyperextension"), _less_knee_torque),
+          "for negative sigma", ("poliomyelitis", "poliomyelitis_hyperextension"), _less_knee_torque,
+          "the knee torque falls, but by less than 20 %: the cap also binds in swing, where σ does not act"),
     Claim("hyper_less_hip_torque", "§4.4, Fig. 5a", "reduction of the torque at the hip joint as well in the "
           "middle of the gait cycle", ("poliomyelitis", "poliomyelitis_hyperextension"),
           _less_hip_torque_mid_cycle),
     Claim("hyper_walks", "§4.4", "the five-link model was capable of stable walking for negative values of σ",
           ("poliomyelitis_hyperextension",), _hyper_walks, "see the failure cause", needs_walking=False),
     Claim("hyper_less_effort", "§4.4", "the model requires significantly less control effort when the stance "
-          "knee is hyperextended", ("poliomyelitis", "poliomyelitis_hyperextension"), _less_effort),
+          "knee is hyperextended", ("poliomyelitis", "poliomyelitis_hyperextension"), _less_effort,
+          "over a straight stance knee the ankle and hip work more than the knee saves (see the effort columns of "
+          "'How much the controller hides')"),
 )
 
 
