@@ -165,8 +165,10 @@ def test_computed_torque_law_agrees():
 
 @needs_numba
 def test_torque_limited_walk_agrees_to_its_failure():
-    ref, out = _pair(steps=3, modifier=WEAK)
-    assert ref.failure is not None  # this case cannot walk: both engines must find the same failure
+    # Λ = 10 1/s (the gains before docs/assumptions.md): this case cannot walk, and both engines must find the
+    # same failure (under the default Λ = 30 it walks: the next test)
+    ref, out = _pair(steps=3, modifier=WEAK, gains=ControllerGains(lam=(10.0,) * 4))
+    assert ref.failure is not None
     assert (out.failure.cause, out.failure.step) == (ref.failure.cause, ref.failure.step)
     assert out.failure.time_s == pytest.approx(ref.failure.time_s, abs=1e-5)
     ta, tb = ref.trajectory, out.trajectory
@@ -176,6 +178,13 @@ def test_torque_limited_walk_agrees_to_its_failure():
     stance = ta.stance_side == "right"
     assert np.min(tb.torque_applied[stance, 1]) >= -25.0 - 1e-9
     np.testing.assert_allclose(tb.torque_applied, ta.torque_applied, atol=2.0)
+
+
+@needs_numba
+def test_torque_limited_walk_under_the_default_gains_agrees():
+    ref, out = _pair(steps=3, modifier=WEAK)
+    assert ref.walking
+    _assert_walks_agree(ref, out, period_tol=1e-7, state_tol=1e-6, torque_tol=0.05)
 
 
 @needs_numba
