@@ -6,8 +6,9 @@ continue past 100 % up to total loss (strength 0 or cap 0), where ``max_severity
 Reading of the paper's "weakness factor" (docs/design.md §4): myelodysplasia uses **fraction removed**, the
 paper's own definition ("a weakness factor that scales down the torques by a certain percentage"): hip
 extensors keep 25 % and ankle extensors 90 % of the commanded torque. The other reading (75 % and 10 % kept)
-loses ground contact in the first step: with 10 % of the plantarflexor torque the point-foot model cannot
-hold its forward rotation about the stance foot (README, "Pathology presets", gives the evidence).
+walks only if the ground may pull: under unilateral contact it loses ground contact in the first step, with
+10 % of the plantarflexor torque the point-foot model cannot hold its forward rotation about the stance
+foot (README, "Pathology presets", gives the evidence).
 """
 
 from __future__ import annotations
