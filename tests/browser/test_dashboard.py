@@ -24,8 +24,9 @@ MOMENT_PLOTS = ("plot-moment-hip", "plot-moment-knee", "plot-moment-ankle")
 PHASES = ("IC", "LR", "MSt", "TSt", "PSw", "ISw", "MSw", "TSw")
 #: The normal gait, few steps (it converges within them).
 NORMAL = "preset=normal&steps=10"
-#: A case that falls: myelodysplasia beyond the paper's severity (fails at step 1).
-FALLING = "preset=myelodysplasia&severity=111&steps=10"
+#: A case that fails: myelodysplasia beyond the paper's severity (under the default assumptions it walks up to
+#: 110.9 % and fails at step 2 at 120 %, docs/assumptions.md).
+FALLING = "preset=myelodysplasia&severity=120&steps=10"
 
 
 def wait_rendered(page, count: int = 1, timeout: float = SIM_WAIT_MS) -> None:
@@ -236,7 +237,7 @@ def test_stick_figure_plays_scrubs_and_names_the_phase(page, server, screenshots
 
 
 def test_severity_sweep_plots_gps_effort_and_threshold(page, server, screenshots):
-    open_dashboard(page, server, "preset=myelodysplasia&severity=50&steps=10&sw_from=0&sw_to=111&sw_step=50")
+    open_dashboard(page, server, "preset=myelodysplasia&severity=50&steps=10&sw_from=0&sw_to=120&sw_step=50")
     # record every state and progress text the sweep passes through (a fast sweep may finish between polls)
     page.evaluate("""() => {
         window.sweepSeen = [];
@@ -251,7 +252,7 @@ def test_severity_sweep_plots_gps_effort_and_threshold(page, server, screenshots
     seen = page.evaluate("window.sweepSeen")
     assert any(entry.startswith("running |") for entry in seen), seen  # it showed a running state
     assert any("running" in entry and "severities" in entry for entry in seen), seen  # with progress text
-    assert page.evaluate("document.getElementById('sweep-progress').value") == 4  # 0, 50, 100, 111
+    assert page.evaluate("document.getElementById('sweep-progress').value") == 4  # 0, 50, 100, 120
     assert "4 severities simulated" in page.inner_text("#sweep-progress-text")
     gps = {t["meta"]: t for t in traces(page, "plot-sweep-gps")}
     failed = page.evaluate("document.getElementById('plot-sweep-gps').data.find(t => t.meta === 'failed').x.length")
