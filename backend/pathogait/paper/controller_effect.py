@@ -58,9 +58,21 @@ def effect_table(rows: list[dict]) -> list[str]:
     """Markdown lines: the rows, and what they show."""
     lines = ["Each case at its severity, Λ (all four constraints) and K varied, the other assumptions kept; "
              "against the model's own normal gait (the same for every Λ and K, s ≡ 0 there): GVS of the "
-             "affected leg's angles (°) and the change of its effort ∫|τ|dt (%).", "",
-             "| case | Λ (1/s) | K (rad/s²) | status | GPS vs normal (°) | GVS hip / knee / ankle (°) | "
-             "effort change hip / knee / ankle (%) |", "|---|---|---|---|---|---|---|"]
+             "affected leg's angles (°) and the change of its effort ∫|τ|dt (%). The spread over the grid, per "
+             "case: how far the controller's strength moves the weakness between the angles and the torques."]
+    lines += [""]
+    for preset in dict.fromkeys(r["preset"] for r in rows):
+        walked = [r for r in rows if r["preset"] == preset and r["gps_vs_normal_deg"] is not None]
+        if not walked:
+            lines.append(f"- {preset}: no Λ, K of the grid walks a cycle")
+            continue
+        gps = [r["gps_vs_normal_deg"] for r in walked]
+        spans = ", ".join(f"{j} {min(r[f'effort_change_{j}_pct'] for r in walked):+.0f}…"
+                          f"{max(r[f'effort_change_{j}_pct'] for r in walked):+.0f} %" for j in JOINTS)
+        lines.append(f"- {preset}: {len(walked)} of {sum(r['preset'] == preset for r in rows)} walk; GPS vs normal "
+                     f"{min(gps):.2f}–{max(gps):.2f}°; effort change {spans}")
+    lines += ["", "| case | Λ (1/s) | K (rad/s²) | status | GPS vs normal (°) | GVS hip / knee / ankle (°) | "
+              "effort change hip / knee / ankle (%) |", "|---|---|---|---|---|---|---|"]
     for r in rows:
         gvs = " / ".join(_num(r[f"gvs_{j}_deg"], ".2f") for j in JOINTS)
         eff = " / ".join(_num(r[f"effort_change_{j}_pct"], "+.1f") for j in JOINTS)
