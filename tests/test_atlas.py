@@ -33,7 +33,7 @@ def test_each_axis_range_is_its_one_source():
 @pytest.mark.parametrize("x, y, field", [
     (Axis("severity", 0, 200, 3), Axis("speed", 1, 2, 2), "severity"),
     (Axis("severity", 0, 100, 3), Axis("speed", 0.1, 2, 2), "speed"),
-    (Axis("k", 0.5, 20, 3), Axis("speed", 1, 2, 2), "k"),
+    (Axis("k", 0.05, 20, 3), Axis("speed", 1, 2, 2), "k"),
     (Axis("speed", 1, 2, 3), Axis("speed", 1, 2, 2), "y"),
 ])
 def test_axes_outside_their_range_or_twice_the_same_are_refused(x, y, field):
@@ -56,11 +56,13 @@ def test_a_cell_changes_its_parameter_and_nothing_else(name, fraction):
     value = lo + fraction * (hi - lo)
     before, after = POLIO.canonical(), with_value(POLIO, name, value).canonical()
     changed = {k for k in before if before[k] != after[k]}
-    inner = {k for part in ("gait", "gains") for k in before[part] if before[part][k] != after[part][k]}
-    where = {"severity": ("severity_pct", None), "lam": ("gains", "lam"), "k": ("gains", "k")}.get(
+    sections = {"gait": lambda c: c["gait"], "model": lambda c: c["model"]["controller"]}
+    inner = {k for get in sections.values() for k in get(before) if get(before)[k] != get(after)[k]}
+    assert before["model"]["contact"] == after["model"]["contact"]
+    where = {"severity": ("severity_pct", None), "lam": ("model", "lam"), "k": ("model", "k")}.get(
         name, ("gait", AXES[name].source))
     assert changed <= {where[0]} and inner <= {where[1], "touchdown_separation_m", "parabola_c1_per_m"}
-    got = after[where[0]] if where[1] is None else after[where[0]][where[1]]
+    got = after[where[0]] if where[1] is None else sections[where[0]](after)[where[1]]
     assert got == ([value] * 4 if name == "lam" else value)
 
 

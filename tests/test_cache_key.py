@@ -20,10 +20,11 @@ from pathogait.clinical.norms import HIP_OPTIONS, list_norms
 from pathogait.clinical.pathology import ACTIONS, MuscleModifier
 from pathogait.clinical.presets import PRESETS
 from pathogait.control.sliding_mode import LAWS
+from pathogait.engine.contact import CONTACT_MODELS
 from pathogait.vocabulary import JOINTS, SIDES
 
 #: The valid values of every string leaf, by field name (a new string field must be added here).
-CHOICES = {"preset": tuple(PRESETS), "side": SIDES, "hip": HIP_OPTIONS, "law": LAWS, "joint": JOINTS,
+CHOICES = {"preset": tuple(PRESETS), "side": SIDES, "hip": HIP_OPTIONS, "law": LAWS, "contact": CONTACT_MODELS, "joint": JOINTS,
            "action": ACTIONS, "reference": tuple(r["id"] for r in list_norms())}
 
 #: A request with a value in every field, including one custom modifier with both a strength and a cap.
@@ -72,7 +73,7 @@ def test_changing_any_field_of_the_request_changes_the_key():
         seen.append(".".join(map(str, path)))
         assert key(changed) != base, f"{'.'.join(map(str, path))} does not reach the cache key"
     # every dataclass field was walked, down to the controller's gains and the modifier's cap
-    assert {"gait.step_length_reading", "gains.law", "gains.kd", "gains.alpha.4", "custom.0.max_torque_nm",
+    assert {"gait.step_length_reading", "gains.law", "gains.kd", "gains.alpha.4", "contact", "custom.0.max_torque_nm",
             "reference", "max_steps"} <= set(seen), seen
     assert len(seen) == len(set(seen)) >= 25
 
@@ -96,6 +97,12 @@ def _set(body, path, value):
     if isinstance(body, list):
         return [_set(v, rest, value) if i == head else v for i, v in enumerate(body)]
     return {**body, head: _set(body.get(head, {} if rest and isinstance(rest[0], str) else []), rest, value)}
+
+
+def _get(body, path):
+    for key in path:
+        body = body[key]
+    return body
 
 
 def _body_other(path, value):
@@ -142,6 +149,8 @@ def test_spelling_out_a_default_keeps_the_key(model, minimal, key_of):
     defaults = model.model_validate(minimal).model_dump(mode="json")
     spelled = 0
     for path, value in _leaves(defaults):
+        if isinstance(path[-1], int):  # a list item (the controller's α, Λ) is spelled out as the whole list
+            path, value = path[:-1], _get(defaults, path[:-1])
         assert key_of(_set(minimal, path, value)) == base, f"{'.'.join(map(str, path))} given as its default"
         spelled += 1
     assert spelled >= 8
