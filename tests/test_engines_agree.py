@@ -118,7 +118,12 @@ def test_limited_step_leaves_the_sliding_surface_only_while_a_limit_binds():
     assert [p.surface for p in hybrid.stretches] == [True, False, True] and len(full.stretches) == 1
     assert hybrid.event == full.event == 0 and hybrid.t_end == pytest.approx(full.t_end, abs=1e-7)
     np.testing.assert_allclose(hybrid.x_end, full.x_end, atol=1e-6)
-    assert hybrid.nfev < 0.9 * full.nfev
+    # with one explicit method throughout, the surface saves evaluations; BDF needs fewer still in the full state
+    explicit = SimulationOptions(full_state_method="rk45")
+    hybrid_rk, full_rk = (fast.integrate_step(q0, dq0, targets, limits, params, gains, explicit, t_max,
+                                              surface=surface) for surface in (None, False))
+    assert hybrid_rk.nfev < 0.9 * full_rk.nfev
+    assert full.nfev < 0.5 * full_rk.nfev and hybrid.nfev < hybrid_rk.nfev
     binds, regained = hybrid.stretches[1].t0, hybrid.stretches[2].t0
     ts = np.linspace(0.0, hybrid.t_end, 400)
     (xa, cmd, app, _, grf), (xb, cmd_b, app_b, _, grf_b) = fast.sample(hybrid, ts), fast.sample(full, ts)

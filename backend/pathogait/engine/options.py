@@ -8,6 +8,8 @@ from pathogait.errors import PathogaitError
 from pathogait.vocabulary import SIDES
 
 ENGINES = ("compiled", "scipy")
+#: How the compiled engine integrates the full state: variable-order BDF (compiled.bdf) or Dormand–Prince 5(4).
+FULL_STATE_METHODS = ("bdf", "rk45")
 #: The terminal events of a step, in the order both engines report them.
 EVENTS = ("touchdown", "fall-hip", "fall-torso", "singular", "diverged")
 
@@ -27,6 +29,9 @@ class SimulationOptions:
     without numba it falls back to "scipy", saying so in the message) or "scipy" (scipy ``solve_ivp``
     with ``method``, ``rtol``, ``atol``); compiled_rtol/compiled_atol: the compiled engine's tolerances on the full state,
     surface_rtol/surface_atol: on q alone, integrated on the sliding surface until a muscle limit binds;
+    full_state_method: how the compiled engine integrates the full state (a step where a muscle limit binds):
+    "bdf" (variable-order BDF, about 2.5 right-hand-side evaluations per step against the stiff Slotine–Li
+    damping) or "rk45" (Dormand–Prince 5(4), as on the surface; 6 per step);
     limit_watch_step_s: the compiled engine's largest step (s) on the surface while a limit could start to bind.
     A binding is found at the ends of steps, so an excursion beyond a limit that begins and ends within one
     step would go unseen: the torques' margin from the limits, m (N m), can dip by at most h² |m̈| / 8 within
@@ -57,11 +62,15 @@ class SimulationOptions:
     compiled_atol: float = 1e-10
     surface_rtol: float = 1e-8
     surface_atol: float = 1e-9
+    full_state_method: str = "bdf"
     limit_watch_step_s: float = 1e-3
 
     def __post_init__(self) -> None:
         if self.engine not in ENGINES:
             raise PathogaitError("engine", f"must be one of {', '.join(ENGINES)}, got {self.engine!r}")
+        if self.full_state_method not in FULL_STATE_METHODS:
+            raise PathogaitError("full_state_method",
+                                 f"must be one of {', '.join(FULL_STATE_METHODS)}, got {self.full_state_method!r}")
         if not isinstance(self.max_steps, int) or not 1 <= self.max_steps <= 500:
             raise PathogaitError("max_steps", f"must be an integer in [1, 500], got {self.max_steps!r}")
         if self.first_stance not in SIDES:

@@ -19,10 +19,11 @@ import math
 
 import numpy as np
 
-from pathogait.engine.compiled import _generated, kernel
+from pathogait.engine.compiled import _generated, bdf, kernel
 from pathogait.engine.compiled.kernel import (
     accelerations,
     com_acceleration,
+    control_law,
     event_values,
     events_of_terms,
     exact_singular_margin,
@@ -63,6 +64,7 @@ RK_P = np.array([
     [0.0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423],
 ])
 SAFETY, MIN_FACTOR, MAX_FACTOR = 0.9, 0.2, 10.0
+Q_SIZE = bdf.MAX_ORDER  # dense-output coefficients per component: quartic (Dormand–Prince) or up to quintic (BDF)
 EPS = float(np.finfo(float).eps)
 MAX_SEGMENTS = 1_000_000  # accepted steps before giving up (the scipy engine has no such limit)
 REACHED_END, EVENT, STEP_TOO_SMALL, SINGULAR, TOO_MANY_STEPS, RUNNING = 0, 1, -1, -2, -3, 2  # statuses
@@ -103,15 +105,17 @@ def _state(surface, t, y, p, w, ws, x):
 
 @jit
 def _dense(seg_t, seg_h, seg_y, seg_q, j, t, out):
-    """State at time t from segment j's interpolant y_old + h Q [σ, σ², σ³, σ⁴], σ = (t − t_old)/h."""
+    """State at time t from segment j's interpolant y_old + h Q [σ, …, σ⁵], σ = (t − t_old)/h (Dormand–Prince's
+    is quartic: its fifth coefficient is 0)."""
     h = seg_h[j]
     s = (t - seg_t[j]) / h
     p1, p2 = s, s * s
     p3 = p2 * s
     p4 = p3 * s
+    p5 = p4 * s
     for i in range(10):
         out[i] = seg_y[j, i] + h * (seg_q[j, i, 0] * p1 + seg_q[j, i, 1] * p2 + seg_q[j, i, 2] * p3
-                                    + seg_q[j, i, 3] * p4)
+                                    + seg_q[j, i, 3] * p4 + seg_q[j, i, 4] * p5)
 
 
 @jit
@@ -199,22 +203,24 @@ def _grow(seg, n):
     if n < seg[0].size:
         return seg
     cap = 2 * seg[0].size
-    new = (np.empty(cap), np.empty(cap), np.empty((cap, 10)), np.empty((cap, 10, 4)))
+    new = (np.empty(cap), np.empty(cap), np.empty((cap, 10)), np.empty((cap, 10, Q_SIZE)))
     _copy(seg[0], new[0], n)
     _copy(seg[1], new[1], n)
     _copy(seg[2].ravel(), new[2].ravel(), 10 * n)
-    _copy(seg[3].ravel(), new[3].ravel(), 40 * n)
+    _copy(seg[3].ravel(), new[3].ravel(), 10 * Q_SIZE * n)
     return new
 
 
 @jit_nrt
-def _integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats):
+def _integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, use_bdf, stats):
     """Integrate one step from x0 (10,) at t0 until an event or t_max (s since the step start), with steps of at
     most h_max (s): the full state, or only q on the sliding surface (kernel.surface_state; valid while no
     muscle limit binds). watch: on the surface, also stop when a limit starts to bind (event LIMIT_BINDS, at t0
     already if it binds there); in the full state, at the end of the first accepted step where no limit binds
-    and every |s_i| is within the tolerance atol + rtol |q̇_i| (event SURFACE_REGAINED). Fills w's step-start
-    errors when t0 = 0, and stats (2,) with the number of right-hand-side evaluations and of rejected steps.
+    and every |s_i| is within the tolerance atol + rtol |q̇_i| (event SURFACE_REGAINED). use_bdf: the full
+    state by the variable-order BDF of :mod:`pathogait.engine.compiled.bdf` (_advance_bdf) instead of
+    Dormand–Prince. Fills w's step-start errors when t0 = 0, and stats (2,) with the number of
+    right-hand-side evaluations and of rejected steps.
 
     Returns (status, event index or −1, t_end, x_end (10,), number of segments, segments (t_old, h, y_old, Q)).
     This allocates; the steps are taken by the allocation-free _advance (reference counting the arrays of
@@ -224,14 +230,27 @@ def _integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, 
     vec = np.empty((7, 10))  # y, y_new, x, y_end, and the event values g, g_new, g_try in rows 4..6
     y, y_new, x, y_end = vec[0], vec[1], vec[2], vec[3]
     g, g_new, g_try = vec[4], vec[5], vec[6]
-    seg = (np.empty(256), np.empty(256), np.empty((256, 10)), np.empty((256, 10, 4)))
-    state = np.full(9, np.nan)  # t, h_abs, number of segments, status, first event, then _watch_step's history
+    seg = (np.empty(256), np.empty(256), np.empty((256, 10)), np.empty((256, 10, Q_SIZE)))
+    # t, h_abs, number of segments, status, first event, _watch_step's history (4), BDF order and equal steps
+    state = np.full(11, np.nan)
+    use_bdf = use_bdf and not surface
     _start(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws, cmd, app, kst, y, y_new, x,
-           g, state, scratch)
+           g, state, scratch, 1 if use_bdf else 4)
+    if use_bdf:
+        # differences (8, 10); J; LU of I − c J; pivots; R, U, RU; spare differences; seven vectors
+        bd = (np.zeros((bdf.MAX_ORDER + 3, 10)), np.empty((10, 10)), np.empty((10, 10)), np.empty(10),
+              np.empty((3, bdf.MAX_ORDER + 1, bdf.MAX_ORDER + 1)), np.empty((bdf.MAX_ORDER + 1, 10)),
+              np.empty((7, 10)))
+        if state[3] == RUNNING:
+            _start_bdf(t0, y, kst[0], p, w, lim, ws, cmd, app, stats, state, bd)
     while state[3] == RUNNING:
         seg = _grow(seg, int(state[2]))
-        _advance(t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws, cmd, app, kst, y, y_new, x,
-                 y_end, g, g_new, g_try, seg, state, scratch)
+        if use_bdf:
+            _advance_bdf(t_max, h_max, rtol, atol, p, w, lim, ev, watch, stats, ws, cmd, app, y, y_new, x, y_end, g,
+                         g_new, g_try, seg, state, scratch, bd)
+        else:
+            _advance(t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws, cmd, app, kst, y, y_new,
+                     x, y_end, g, g_new, g_try, seg, state, scratch)
     t, n, status, first = state[0], int(state[2]), int(state[3]), int(state[4])
     if n == 0:
         return status, first, t, x0.copy(), n, seg  # a limit binds at t0 (or the start failed)
@@ -247,9 +266,9 @@ def _integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, 
 
 @jit
 def _start(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws, cmd, app, kst, y, y_new, x, g,
-           state, scratch):
+           state, scratch, error_order):
     """Step-start errors (at t0 = 0), events at t0, f(t0, y0) into kst[0] and the first step size into state
-    (scipy's select_initial_step, error-estimator order 4)."""
+    (scipy's select_initial_step for an error estimator of error_order: 4 for Dormand–Prince, 1 for BDF)."""
     if t0 == 0.0:
         start_errors(x0, p, w, ws)
     stats[0], stats[1] = 2, 0
@@ -277,7 +296,7 @@ def _start(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stat
     for i in range(10):
         diff[i] = kst[6, i] - kst[0, i]
     d2 = _rms(diff, scale, dim) / h0
-    h1 = max(1e-6, h0 * 1e-3) if d1 <= 1e-15 and d2 <= 1e-15 else (0.01 / max(d1, d2)) ** 0.2
+    h1 = max(1e-6, h0 * 1e-3) if d1 <= 1e-15 and d2 <= 1e-15 else (0.01 / max(d1, d2)) ** (1.0 / (error_order + 1))
     state[1] = min(100 * h0, h1, t_max - t0, h_max)
 
 
@@ -363,6 +382,178 @@ def _advance(t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws,
 
 
 @jit
+def _start_bdf(t0, y, f0, p, w, lim, ws, cmd, app, stats, state, bd):
+    """BDF's start at (t0, y) with f0 = f(t0, y) and the first step h = state[1]: order 1, differences
+    D0 = y, D1 = h f0, and the Jacobian there."""
+    d, jac, vec = bd[0], bd[1], bd[6]
+    for i in range(10):
+        d[0, i], d[1, i] = y[i], state[1] * f0[i]
+    state[9], state[10] = 1.0, 0.0
+    stats[0] += 10
+    if not bdf.jacobian(t0, y, f0, p, w, lim, ws, cmd, app, jac, vec[5], vec[6]):
+        state[3] = SINGULAR
+
+
+@jit
+def _advance_bdf(t_max, h_max, rtol, atol, p, w, lim, ev, watch, stats, ws, cmd, app, y, y_new, x, y_end, g, g_new,
+                 g_try, seg, state, scratch, bd):
+    """_advance for the full state by BDF (scipy's BDF step: corrector, error test, order selection after
+    order + 1 equal steps), with the same events, surface test and segment store; state carries t, h_abs,
+    segments, status, first event, order and equal steps between calls (the LU is redone on each call)."""
+    d_, jac, a, piv, mats, tmp, vec = bd
+    y_pred, psi, d, dy, f, f0 = vec[0], vec[1], vec[2], vec[3], vec[4], vec[5]
+    t, h_abs, n = state[0], state[1], int(state[2])
+    order, n_equal = int(state[9]), int(state[10])
+    lu_ok = False
+    newton_tol = max(10 * EPS / rtol, min(0.03, rtol ** 0.5))
+    while n < seg[0].size:
+        min_step = 10 * (np.nextafter(t, np.inf) - t)
+        if h_abs > h_max or h_abs < min_step:
+            target = h_max if h_abs > h_max else min_step
+            bdf.change_spacing(d_, order, target / h_abs, mats, tmp)
+            h_abs, n_equal, lu_ok = target, 0, False
+        jac_current = False
+        iters, err = 0, 0.0
+        while True:  # attempts at one step
+            if h_abs < min_step:
+                state[3] = STEP_TOO_SMALL
+                break
+            t_new = t + h_abs
+            if t_new >= t_max:
+                t_new = t_max
+                bdf.change_spacing(d_, order, (t_new - t) / h_abs, mats, tmp)
+                n_equal, lu_ok = 0, False
+            h = t_new - t
+            h_abs = h
+            for i in range(10):
+                acc, ps = d_[0, i], 0.0
+                for j in range(1, order + 1):
+                    acc += d_[j, i]
+                    ps += bdf.GAMMA[j] * d_[j, i]
+                y_pred[i], psi[i] = acc, ps / bdf.ALPHA[order]
+            c = h / bdf.ALPHA[order]
+            while True:  # the corrector, with a fresh Jacobian if it fails with an old one
+                if not lu_ok:
+                    if not bdf.newton_matrix(jac, c, a, piv):
+                        state[3] = SINGULAR
+                        break
+                    lu_ok = True
+                iters = bdf.corrector(t_new, y_pred, c, psi, a, piv, rtol, atol, newton_tol, p, w, lim, ws, cmd, app,
+                                      y_new, d, dy, f, stats)
+                if iters > 0 or jac_current:
+                    break
+                stats[0] += 11
+                if not (rhs(t_new, y_pred, p, w, lim, ws, cmd, app, f0)
+                        and bdf.jacobian(t_new, y_pred, f0, p, w, lim, ws, cmd, app, jac, dy, f)):
+                    state[3] = SINGULAR
+                    break
+                jac_current, lu_ok = True, False
+            if state[3] != RUNNING:
+                break
+            if iters <= 0:
+                h_abs *= 0.5
+                bdf.change_spacing(d_, order, 0.5, mats, tmp)
+                n_equal, lu_ok = 0, False
+                stats[1] += 1
+                continue
+            for i in range(10):
+                dy[i] = bdf.ERROR_CONST[order] * d[i]
+            err = bdf.rms_scaled(dy, y_new, rtol, atol)
+            if err <= 1.0:
+                break
+            factor = max(bdf.MIN_FACTOR, _bdf_safety(iters) * err ** (-1.0 / (order + 1)))
+            h_abs *= factor
+            bdf.change_spacing(d_, order, factor, mats, tmp)
+            n_equal = 0
+            stats[1] += 1
+        if state[3] != RUNNING:
+            break
+        for i in range(10):  # the differences at t_new
+            d_[order + 2, i] = d[i] - d_[order + 1, i]
+            d_[order + 1, i] = d[i]
+        for k in range(order, -1, -1):
+            for i in range(10):
+                d_[k, i] += d_[k + 1, i]
+        if n >= MAX_SEGMENTS:
+            state[3] = TOO_MANY_STEPS
+            break
+        bdf.store_segment(seg, n, t, h, d_, order)
+        n += 1
+        # the events at the new solution, from the constraint terms (and s) of the control law there
+        if not control_law(t_new, y_new, p, w, ws):
+            state[3] = SINGULAR
+            break
+        _events(t_new, y_new, p, w, lim, ev, ws, g_new, False, scratch, True)
+        t_first, first = np.inf, -1
+        for k in range(LIMIT_BINDS):
+            up = g[k] <= 0.0 and g_new[k] >= 0.0
+            down = g[k] >= 0.0 and g_new[k] <= 0.0
+            if down or (up and k != 0):  # touchdown counts only going down
+                root = _brent(k, n - 1, t, t_new, g[k], g_new[k], seg, p, w, lim, ev, ws, x, g_try, False, watch,
+                              y_end, scratch)
+                if root < t_first:
+                    first, t_first = k, root
+        if first >= 0:
+            t = t_first
+            state[3], state[4] = EVENT, first
+            break
+        regained = watch and _s_within(y_new, ws[kernel.WS_S], rtol, atol) and limit_margin(
+            t_new, y_new, p, w, lim, ws, scratch[0], scratch[1], scratch[2]) > 0.0
+        t = t_new
+        _copy(y_new, y, 10)
+        if regained:
+            state[3], state[4] = EVENT, SURFACE_REGAINED
+            break
+        _copy(g_new, g, LIMIT_BINDS)
+        if t >= t_max:
+            state[3] = REACHED_END
+            break
+        n_equal += 1
+        if n_equal >= order + 1:  # choose the order (and the step) from the errors at orders k − 1, k, k + 1
+            best, change = _order_factor(err, order, 0), 0
+            if order > 1:
+                for i in range(10):
+                    dy[i] = bdf.ERROR_CONST[order - 1] * d_[order, i]
+                lower = _order_factor(bdf.rms_scaled(dy, y_new, rtol, atol), order, -1)
+                if lower > best:
+                    best, change = lower, -1
+            if order < bdf.MAX_ORDER:
+                for i in range(10):
+                    dy[i] = bdf.ERROR_CONST[order + 1] * d_[order + 2, i]
+                higher = _order_factor(bdf.rms_scaled(dy, y_new, rtol, atol), order, 1)
+                if higher > best:
+                    best, change = higher, 1
+            order += change
+            factor = min(bdf.MAX_FACTOR, _bdf_safety(iters) * best)
+            h_abs *= factor
+            bdf.change_spacing(d_, order, factor, mats, tmp)
+            n_equal, lu_ok = 0, False
+    state[0], state[1], state[2], state[9], state[10] = t, h_abs, n, order, n_equal
+
+
+@jit
+def _bdf_safety(iters):
+    """scipy's BDF safety factor: 0.9, less when the corrector needed more iterations."""
+    return 0.9 * (2 * bdf.NEWTON_MAXITER + 1) / (2 * bdf.NEWTON_MAXITER + iters)
+
+
+@jit
+def _order_factor(err, order, change):
+    """err^(−1/(order + change + 1)): the step factor the error at that order allows (∞ for err = 0)."""
+    return np.inf if err == 0.0 else err ** (-1.0 / (order + change + 1))
+
+
+@jit
+def _s_within(y, s, rtol, atol):
+    """Whether every |s_i| ≤ atol + rtol |q̇_i| at the full state y: projecting onto s = 0 then moves q̇ by less
+    than one step's tolerated error."""
+    for i in range(5):
+        if abs(s[i]) > atol + rtol * abs(y[5 + i]):
+            return False
+    return True
+
+
+@jit
 def _watch_step(state, t, margin):
     """Largest step (s) over which the limit margin (N m, at t) cannot dip below zero and recover unseen:
     √(2 margin / K), a quarter of the parabola's bound √(8 margin / K), with K = |margin''| estimated from the
@@ -376,14 +567,8 @@ def _watch_step(state, t, margin):
 
 @jit
 def _on_surface(y, s, cmd, lim, rtol, atol):
-    """Whether no limit binds (commanded torques cmd) and every |s_i| ≤ atol + rtol |q̇_i| at the full state y:
-    projecting onto s = 0 then moves q̇ by less than one step's tolerated error."""
-    if torque_margin(cmd, lim) <= 0.0:
-        return False
-    for i in range(5):
-        if abs(s[i]) > atol + rtol * abs(y[5 + i]):
-            return False
-    return True
+    """Whether no limit binds (commanded torques cmd) and s is within the tolerances (_s_within)."""
+    return torque_margin(cmd, lim) > 0.0 and _s_within(y, s, rtol, atol)
 
 
 @jit
@@ -397,6 +582,7 @@ def _store(seg, n, t, h, y, kst):
             for r in range(7):
                 acc += kst[r, i] * RK_P[r, c]
             seg[3][n, i, c] = acc
+        seg[3][n, i, 4] = 0.0
 
 
 @jit_nrt
@@ -451,10 +637,10 @@ def _sample_at(i, t, j, last, x_end, seg_t, seg_h, seg_y, seg_q, p, w, lim, surf
 def _entry_points(digest):
     """Cacheable wrappers of _integrate and _sample whose closure holds digest (part of numba's cache key)."""
 
-    def integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats):
+    def integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, use_bdf, stats):
         if digest == "":
             raise ValueError("kernel digest missing")
-        return _integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats)
+        return _integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, use_bdf, stats)
 
     def sample(ts, x_end, end_last, n, seg, p, w, lim, surface):
         if digest == "":
@@ -469,6 +655,6 @@ def kernels():
     """(integrate, sample) compiled with numba's on-disk cache, or None when numba is not importable."""
     if numba is None:
         return None
-    source = "".join(inspect.getsource(mod) for mod in (_generated, kernel))
+    source = "".join(inspect.getsource(mod) for mod in (_generated, kernel, bdf))
     digest = hashlib.sha256(source.encode()).hexdigest()
     return tuple(numba.njit(cache=True, error_model="numpy")(f) for f in _entry_points(digest))

@@ -91,7 +91,8 @@ def integrate_step(q0: np.ndarray, dq0: np.ndarray, targets: ConstraintTargets, 
     surface while no limit binds and the full state while one does (and until s has decayed within the
     tolerances, ode.SURFACE_REGAINED); True for the surface throughout (exact only without muscle
     limits), False for the full state throughout. The tolerances are the options'
-    surface_rtol/surface_atol on the surface (they bound q only) and compiled_rtol/compiled_atol on the full state.
+    surface_rtol/surface_atol on the surface (they bound q only) and compiled_rtol/compiled_atol on the full state,
+    integrated by the options' full_state_method.
     """
     integrate, _ = ode.kernels()
     lim = np.array(limits, dtype=float)
@@ -100,6 +101,7 @@ def integrate_step(q0: np.ndarray, dq0: np.ndarray, targets: ConstraintTargets, 
                        options.gamma_sigma_min, options.max_joint_rate])
     p, w, stats = np.array(params.vector), step_constants(targets, gains, unlimited), np.zeros(2, dtype=np.int64)
     watch = surface is None and not unlimited
+    use_bdf = options.full_state_method == "bdf"
     on_surface = surface is not False
     x, t0, stretches, nfev, rejected = np.concatenate([q0, dq0]), 0.0, [], 0, 0
     while True:
@@ -107,7 +109,7 @@ def integrate_step(q0: np.ndarray, dq0: np.ndarray, targets: ConstraintTargets, 
                                                                                        options.compiled_atol)
         h_max = options.limit_watch_step_s if watch and on_surface else np.inf
         status, event, t_end, x, n, seg = integrate(x, t0, float(t_max), h_max, rtol, atol, p, w, lim, events,
-                                                    on_surface, watch, stats)
+                                                    on_surface, watch, use_bdf, stats)
         nfev, rejected = nfev + int(stats[0]), rejected + int(stats[1])
         if n:
             stretches.append(Stretch(t0, n, seg, on_surface))
