@@ -53,8 +53,16 @@ export function noteAnnotation(text) {
   };
 }
 
-/** Draw or update a plot in place. */
+const drawnFigures = new WeakMap(); // plot node → JSON of the figure it shows
+
+/**
+ * Draw or update a plot in place, only if its figure changed: Plotly.react redraws the whole plot, at about
+ * a quarter of a new figure's cost even when nothing changed (benchmarks/bench_page.py; docs/speed.md).
+ */
 export function draw(node, data, layout) {
+  const figure = JSON.stringify([data, layout]);
+  if (drawnFigures.get(node) === figure && node.classList.contains("js-plotly-plot")) return Promise.resolve(node);
+  drawnFigures.set(node, figure);
   return window.Plotly.react(node, data, layout, PLOT_CONFIG);
 }
 
