@@ -2,11 +2,15 @@
 
     python benchmarks/bench_api.py [--clients 4] [--seconds 10] [--workers 2] [--max-steps 3] [--url URL]
                                    [--preset myelodysplasia --severity 50]
+    python benchmarks/bench_api.py --preset all --severities 25,50,75,100 --clients 1 --seconds 3 --max-steps 40
 
-Starts `pathogait serve` on a free loopback port (or uses --url, which must be loopback), then runs two phases:
-*uncached* (every request a new gait speed, so every one simulates) and *cached* (one request repeated after a
-warm-up). Prints the command, then per phase: requests, errors (non-200), throughput (requests/s) and the
-p50/p95/p99 latency (ms). Bounded: at most 64 clients and 300 s per phase.
+Starts `pathogait serve` on a free loopback port (or uses --url, which must be loopback), then runs two phases
+per preset and severity: *uncached* (every request new, so every one simulates: the normal preset varies the
+gait speed by 1e-6 m/s per request, a pathological preset its severity by 1e-6 %, as a slider does, so that
+the model's normal gait stays cached in the worker) and *cached* (one request repeated after a warm-up).
+Prints the command, then per phase: requests, errors (non-200), throughput (requests/s) and the p50/p95/p99
+latency (ms), against the goals of issue 12 (uncached p50 ≤ 50 ms, normal ≤ 15 ms). Bounded: at most 64
+clients and 300 s per phase.
 """
 
 from __future__ import annotations
@@ -79,6 +83,24 @@ async def phase(url: str, clients: int, seconds: float, body_of) -> dict:
             "p50": p50, "p95": p95, "p99": p99}
 
 
+GOAL_MS = {"normal": 15.0}  # uncached p50 goals of issue 12; every other preset 50 ms
+GOAL_DEFAULT_MS = 50.0
+
+
+def _bodies(preset: str, severity: float, max_steps: int):
+    """(uncached body of request i, cached body) for one preset and severity."""
+    base = {"max_steps": max_steps}
+    if preset == "normal":
+        return (lambda i: {**base, "gait": {"speed": 1.3 + (i % 100_000) * 1e-6}}), base
+    base["pathology"] = {"preset": preset, "severity": severity}
+    step = -1e-6 if severity > 50 else 1e-6
+
+    def uncached(i):
+        return {**base, "pathology": {"preset": preset, "severity": severity + step * (1 + i % 100_000)}}
+
+    return uncached, base
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--clients", type=int, default=4)
@@ -86,33 +108,48 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="server's worker processes")
     parser.add_argument("--max-steps", type=int, default=3, help="steps per simulation")
     parser.add_argument("--url", help="a running server on loopback (default: start one)")
-    parser.add_argument("--preset", default="normal", help="pathology preset of every request")
+    parser.add_argument("--preset", default="normal", help="pathology preset of every request, or 'all'")
     parser.add_argument("--severity", type=float, default=100.0, help="its severity (%%)")
+    parser.add_argument("--severities", help="comma-separated severities (%%) instead of --severity")
     args = parser.parse_args(argv)
     if not 1 <= args.clients <= 64 or not 0 < args.seconds <= 300:
         parser.error("--clients must be in 1..64 and --seconds in (0, 300]")
     if args.url and urlparse(args.url).hostname not in LOOPBACK:
         parser.error("--url must be a loopback address")
     print("command:", shlex.join([sys.executable, *sys.argv]))
+    severities = [float(v) for v in args.severities.split(",")] if args.severities else [args.severity]
     process, url = (None, args.url.rstrip("/")) if args.url else start_server(args.workers)
     try:
-        base = {"max_steps": args.max_steps}
-        if args.preset != "normal":
-            base["pathology"] = {"preset": args.preset, "severity": args.severity}
-        uncached = asyncio.run(phase(url, args.clients, args.seconds,
-                                     lambda i: {**base, "gait": {"speed": 1.3 + (i % 100_000) * 1e-6}}))
-        httpx.post(url + "/api/simulate", json=base, timeout=600)  # warm the cache
-        cached = asyncio.run(phase(url, args.clients, args.seconds, lambda i: base))
+        presets = [p["name"] for p in httpx.get(url + "/api/presets", timeout=60).json()] \
+            if args.preset == "all" else [args.preset]
+        cases = [(p, s) for p in presets for s in ([100.0] if p == "normal" else severities)]
+        # warm every worker (kernels loaded, normal gait and reference curves cached) before measuring
+        asyncio.run(phase(url, max(args.workers, args.clients), min(args.seconds, 3.0),
+                          lambda i: {"max_steps": args.max_steps, "gait": {"speed": 1.2 + i * 1e-6}}))
+        for preset, severity in cases:
+            httpx.post(url + "/api/simulate", json=_bodies(preset, severity, args.max_steps)[1], timeout=600)
+        rows = []
+        for preset, severity in cases:
+            uncached_body, cached_body = _bodies(preset, severity, args.max_steps)
+            uncached = asyncio.run(phase(url, args.clients, args.seconds, uncached_body))
+            httpx.post(url + "/api/simulate", json=cached_body, timeout=600)  # warm the cache
+            cached = asyncio.run(phase(url, args.clients, args.seconds, lambda i, body=cached_body: body))
+            status = httpx.post(url + "/api/simulate", json=cached_body, timeout=600).json()["status"]
+            rows.append((preset, severity, status, uncached, cached))
     finally:
         if process is not None:
             process.send_signal(signal.SIGINT)
             process.wait(timeout=30)
-    print(f"server {url}, {args.clients} clients, {args.seconds:g} s per phase, max_steps {args.max_steps}, "
-          f"preset {args.preset}" + ("" if args.preset == "normal" else f" at {args.severity:g} %"))
-    print(f"{'phase':9s} {'requests':>8s} {'errors':>6s} {'req/s':>8s} {'p50 ms':>9s} {'p95 ms':>9s} {'p99 ms':>9s}")
-    for name, r in (("uncached", uncached), ("cached", cached)):
-        print(f"{name:9s} {r['requests']:8d} {r['errors']:6d} {r['throughput']:8.2f} {r['p50']:9.1f} "
-              f"{r['p95']:9.1f} {r['p99']:9.1f}")
+    print(f"server {url}, {args.clients} clients, {args.seconds:g} s per phase, max_steps {args.max_steps}")
+    print(f"{'preset':29s} {'sev %':>5s} {'status':20s} {'phase':9s} {'requests':>8s} {'errors':>6s} {'req/s':>8s} "
+          f"{'p50 ms':>8s} {'p95 ms':>8s} {'p99 ms':>8s} {'goal p50':>8s}")
+    for preset, severity, status, uncached, cached in rows:
+        goal = GOAL_MS.get(preset, GOAL_DEFAULT_MS)
+        for name, r in (("uncached", uncached), ("cached", cached)):
+            mark = f"{goal:8.0f}" if name == "uncached" else ""
+            print(f"{preset:29s} {severity:5.0f} {status:20s} {name:9s} {r['requests']:8d} {r['errors']:6d} "
+                  f"{r['throughput']:8.2f} {r['p50']:8.1f} {r['p95']:8.1f} {r['p99']:8.1f} {mark}")
+    print(f"cpu: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f} at the end")
     return 0
 
 
