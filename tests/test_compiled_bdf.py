@@ -41,7 +41,7 @@ def test_change_spacing_is_exact_on_polynomials_of_the_order(order, factor):
     coef, t_n, h = RNG.normal(size=(order + 1, 10)), 0.3, 0.01
     d = np.zeros((bdf.MAX_ORDER + 3, 10))
     d[:order + 1] = _differences(_poly(coef, t_n - h * np.arange(order + 1)), order)
-    bdf.change_spacing(d, order, factor, np.empty((3, 6, 6)), np.empty((6, 10)))
+    bdf.change_spacing(d, order, factor, np.empty((2, 6, 6)), np.empty((6, 10)))
     expected = _differences(_poly(coef, t_n - factor * h * np.arange(order + 1)), order)
     np.testing.assert_allclose(d[:order + 1], expected, rtol=1e-9, atol=1e-12)
 

@@ -65,26 +65,27 @@ def _r_matrix(order, factor, out):
 
 
 @jit
-def change_spacing(d, order, factor, mats, tmp):
-    """Re-space the differences d[:order+1] from h to factor · h (D ← (R U)ᵀ D); mats (3, 6, 6), tmp (6, 10)."""
-    r, u, ru = mats[0], mats[1], mats[2]
-    _r_matrix(order, factor, r)
-    _r_matrix(order, 1.0, u)
-    for i in range(order + 1):
-        for j in range(order + 1):
-            acc = 0.0
-            for k in range(order + 1):
-                acc += r[i, k] * u[k, j]
-            ru[i, j] = acc
-    for j in range(order + 1):
+def _transpose_times(m, d, rows, tmp):
+    """d[:rows] ← mᵀ d[:rows] for the (rows, rows) corner of m; tmp (6, 10): scratch."""
+    for j in range(rows):
         for c in range(10):
             acc = 0.0
-            for i in range(order + 1):
-                acc += ru[i, j] * d[i, c]
+            for i in range(rows):
+                acc += m[i, j] * d[i, c]
             tmp[j, c] = acc
-    for j in range(order + 1):
+    for j in range(rows):
         for c in range(10):
             d[j, c] = tmp[j, c]
+
+
+@jit
+def change_spacing(d, order, factor, mats, tmp):
+    """Re-space the differences d[:order+1] from h to factor · h: D ← (R U)ᵀ D = Uᵀ (Rᵀ D), R = R(factor),
+    U = R(1); mats (2, 6, 6), tmp (6, 10): scratch."""
+    _r_matrix(order, factor, mats[0])
+    _r_matrix(order, 1.0, mats[1])
+    _transpose_times(mats[0], d, order + 1, tmp)
+    _transpose_times(mats[1], d, order + 1, tmp)
 
 
 @jit

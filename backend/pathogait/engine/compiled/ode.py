@@ -237,9 +237,9 @@ def _integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, 
     _start(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws, cmd, app, kst, y, y_new, x,
            g, state, scratch, 1 if use_bdf else 4)
     if use_bdf:
-        # differences (8, 10); J; LU of I − c J; pivots; R, U, RU; spare differences; seven vectors
+        # differences (8, 10); J; LU of I − c J; pivots; R and U; spare differences; seven vectors
         bd = (np.zeros((bdf.MAX_ORDER + 3, 10)), np.empty((10, 10)), np.empty((10, 10)), np.empty(10),
-              np.empty((3, bdf.MAX_ORDER + 1, bdf.MAX_ORDER + 1)), np.empty((bdf.MAX_ORDER + 1, 10)),
+              np.empty((2, bdf.MAX_ORDER + 1, bdf.MAX_ORDER + 1)), np.empty((bdf.MAX_ORDER + 1, 10)),
               np.empty((7, 10)))
         if state[3] == RUNNING:
             _start_bdf(t0, y, kst[0], p, w, lim, ws, cmd, app, stats, state, bd)
@@ -352,16 +352,8 @@ def _advance(t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws,
         _store(seg, n, t, h, y, kst)
         n += 1
         # the events at the new solution (as scipy), from the terms of its evaluation there (stage 6, FSAL)
-        _events(t_new, x if surface else y_new, p, w, lim, ev, ws, g_new, watch and surface, scratch, True)
-        t_first, first = np.inf, -1
-        for k in range(LIMIT_BINDS + 1 if watch and surface else LIMIT_BINDS):
-            up = g[k] <= 0.0 and g_new[k] >= 0.0
-            down = g[k] >= 0.0 and g_new[k] <= 0.0
-            if down or (up and k != 0 and k != LIMIT_BINDS):  # touchdown and a limit binding count only going down
-                root = _brent(k, n - 1, t, t_new, g[k], g_new[k], seg, p, w, lim, ev, ws, x, g_try, surface, watch,
-                              y_end, scratch)
-                if root < t_first:
-                    first, t_first = k, root
+        first, t_first = _first_event(t, t_new, x if surface else y_new, n, g, g_new, seg, p, w, lim, ev, ws, x, g_try,
+                                      surface, watch, y_end, scratch)
         if first >= 0:
             t = t_first
             state[3], state[4] = EVENT, first
@@ -483,16 +475,8 @@ def _advance_bdf(t_max, h_max, rtol, atol, p, w, lim, ev, watch, stats, ws, cmd,
         if not control_law(t_new, y_new, p, w, ws):
             state[3] = SINGULAR
             break
-        _events(t_new, y_new, p, w, lim, ev, ws, g_new, False, scratch, True)
-        t_first, first = np.inf, -1
-        for k in range(LIMIT_BINDS):
-            up = g[k] <= 0.0 and g_new[k] >= 0.0
-            down = g[k] >= 0.0 and g_new[k] <= 0.0
-            if down or (up and k != 0):  # touchdown counts only going down
-                root = _brent(k, n - 1, t, t_new, g[k], g_new[k], seg, p, w, lim, ev, ws, x, g_try, False, watch,
-                              y_end, scratch)
-                if root < t_first:
-                    first, t_first = k, root
+        first, t_first = _first_event(t, t_new, y_new, n, g, g_new, seg, p, w, lim, ev, ws, x, g_try, False, watch,
+                                      y_end, scratch)
         if first >= 0:
             t = t_first
             state[3], state[4] = EVENT, first
@@ -551,6 +535,25 @@ def _s_within(y, s, rtol, atol):
         if abs(s[i]) > atol + rtol * abs(y[5 + i]):
             return False
     return True
+
+
+@jit
+def _first_event(t, t_new, x_new, n, g, g_new, seg, p, w, lim, ev, ws, x, g_try, surface, watch, y_end, scratch):
+    """(index, time) of the earliest event whose value changed sign over the last segment (n − 1, from t to
+    t_new), located by Brent's method; (−1, ∞) if none. g: the values at t; g_new gets those at the full
+    state x_new, from the constraint terms that ws holds for it. Touchdown and a limit binding (watched on
+    the surface only) count only going down."""
+    _events(t_new, x_new, p, w, lim, ev, ws, g_new, watch and surface, scratch, True)
+    t_first, first = np.inf, -1
+    for k in range(LIMIT_BINDS + 1 if watch and surface else LIMIT_BINDS):
+        up = g[k] <= 0.0 and g_new[k] >= 0.0
+        down = g[k] >= 0.0 and g_new[k] <= 0.0
+        if down or (up and k != 0 and k != LIMIT_BINDS):
+            root = _brent(k, n - 1, t, t_new, g[k], g_new[k], seg, p, w, lim, ev, ws, x, g_try, surface, watch,
+                          y_end, scratch)
+            if root < t_first:
+                first, t_first = k, root
+    return first, t_first
 
 
 @jit
