@@ -6,7 +6,8 @@
 Times each part of :func:`pathogait.analysis.analyse.analyse` in this process (median of --repeats runs after a
 warm-up, so the model's normal gait and the reference curves are cached as in a server's worker): the
 simulation of the request's walk, both legs' cycles, the comparisons with the reference and the normal gait,
-the rest of the analysis (summary, phases, effort, stick figure), and the JSON encoding of the body. With
+the rest of the analysis (summary, phases, effort, stick figure), and the JSON encoding of the body; for
+each of the compiled engine's full-state methods (BDF, the default, and Dormand–Prince), runs alternating. With
 --api it also starts `pathogait serve` (2 workers, loopback) and times the same request end to end (median,
 each request new: its severity moved by 1e-6 %), so the difference is the server's own share (HTTP, pool).
 """
@@ -14,6 +15,7 @@ each request new: its severity moved by 1e-6 %), so the difference is the server
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import shlex
 import signal
 import statistics
@@ -40,29 +42,42 @@ def _timed(name: str, func, spent: dict):
     return wrapper
 
 
-def in_process(request: AnalysisRequest, repeats: int) -> dict[str, float]:
-    """Median ms per part over ``repeats`` analyses (after one warm-up)."""
-    encode(analyse_module.analyse(request))
+def in_process(request: AnalysisRequest, repeats: int, methods=("bdf", "rk45")) -> dict[str, dict[str, float]]:
+    """Per full-state method: median ms per part over ``repeats`` analyses (after one warm-up), alternating."""
     originals = {name: getattr(analyse_module, name) for names in PARTS.values() for name in names}
-    runs = []
+
+    def simulate_by(method):
+        def simulate(*args, options, **kwargs):
+            return originals["simulate"](*args, options=dataclasses.replace(options, full_state_method=method),
+                                         **kwargs)
+        return simulate
+
+    runs = {method: [] for method in methods}
     try:
-        for _ in range(repeats):
-            spent: dict[str, float] = {}
-            for part, names in PARTS.items():
-                for name in names:
-                    setattr(analyse_module, name, _timed(part, originals[name], spent))
-            t = time.perf_counter()
-            body = analyse_module.analyse(request)
-            spent["analysis"] = time.perf_counter() - t
-            t = time.perf_counter()
-            encode(body)
-            spent["json"] = time.perf_counter() - t
-            runs.append(spent)
+        for i in range(repeats + 1):
+            for method in methods:
+                spent: dict[str, float] = {}
+                for part, names in PARTS.items():
+                    for name in names:
+                        func = simulate_by(method) if name == "simulate" else originals[name]
+                        setattr(analyse_module, name, _timed(part, func, spent))
+                t = time.perf_counter()
+                body = analyse_module.analyse(request)
+                spent["analysis"] = time.perf_counter() - t
+                t = time.perf_counter()
+                encode(body)
+                spent["json"] = time.perf_counter() - t
+                if i:  # the first round warms up
+                    runs[method].append(spent)
     finally:
         for name, func in originals.items():
             setattr(analyse_module, name, func)
-    out = {part: 1000 * statistics.median(r.get(part, 0.0) for r in runs) for part in (*PARTS, "analysis", "json")}
-    out["rest"] = out["analysis"] - sum(out[p] for p in PARTS)
+    out = {}
+    for method, rows in runs.items():
+        parts = {part: 1000 * statistics.median(r.get(part, 0.0) for r in rows)
+                 for part in (*PARTS, "analysis", "json")}
+        parts["rest"] = parts["analysis"] - sum(parts[p] for p in PARTS)
+        out[method] = parts
     return out
 
 
@@ -94,12 +109,18 @@ def main() -> int:
     parser.add_argument("--api", action="store_true", help="also time the request through a local server")
     args = parser.parse_args()
     print("command:", shlex.join(["python", *sys.argv]))
-    parts = in_process(AnalysisRequest(preset=args.preset, severity_pct=args.severity), args.repeats)
-    total = parts["analysis"] + parts["json"]
-    print(f"{args.preset} {args.severity:g} %, in process (median of {args.repeats}), ms:")
-    for part in (*PARTS, "rest", "json"):
-        print(f"  {part:12s} {parts[part]:7.1f}  ({100 * parts[part] / total:4.1f} %)")
-    print(f"  {'total':12s} {total:7.1f}")
+    by_method = in_process(AnalysisRequest(preset=args.preset, severity_pct=args.severity), args.repeats)
+    print(f"{args.preset} {args.severity:g} %, in process (median of {args.repeats}), ms, full state by:")
+    print(f"  {'':12s} {'BDF':>14s} {'Dormand–Prince':>16s}")
+    for part in (*PARTS, "rest", "json", "total"):
+        cells = []
+        for method in ("bdf", "rk45"):
+            parts = by_method[method]
+            total = parts["analysis"] + parts["json"]
+            value = total if part == "total" else parts[part]
+            cells.append(f"{value:7.1f} ({100 * value / total:4.1f} %)")
+        print(f"  {part:12s} {cells[0]:>14s} {cells[1]:>16s}")
+    total = by_method["bdf"]["analysis"] + by_method["bdf"]["json"]
     if args.api:
         def body_of(i):
             return {"pathology": {"preset": args.preset, "severity": args.severity - 1e-6 * (i + 5)}}
