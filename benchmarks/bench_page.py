@@ -25,7 +25,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
-from bench_api import start_server  # noqa: E402 (the benchmark next to this one)
+from bench_api import start_server
 
 CHROMIUM = os.environ.get("PATHOGAIT_CHROMIUM", "/usr/bin/chromium")
 FIGURE = "id => JSON.stringify({data: document.getElementById(id).data, layout: document.getElementById(id).layout})"

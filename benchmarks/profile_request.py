@@ -84,7 +84,7 @@ def in_process(request: AnalysisRequest, repeats: int, methods=("bdf", "rk45")) 
 def through_api(body_of, repeats: int) -> float:
     """Median ms of POST /api/simulate on a fresh local server (2 workers), each request new."""
     sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent))
-    from bench_api import start_server  # noqa: E402 (the benchmark next to this one)
+    from bench_api import start_server
 
     process, url = start_server(2)
     try:

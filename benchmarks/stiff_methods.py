@@ -4,7 +4,7 @@
     python benchmarks/stiff_methods.py [--preset myelodysplasia --severity 100 --step 4] [--rtol 1e-9]
 
 Integrates the step's full state (q, q̇) from its post-impact state over its duration with scipy's RK45,
-DOP853, LSODA, BDF and Radau on the compiled right-hand side (kernel.rhs, called from Python), at rtol and
+DOP853, LSODA, BDF and Radau on the compiled right-hand side (step.full_state_rhs), at rtol and
 atol = rtol / 10 as the compiled engine's full state, and prints steps, right-hand-side evaluations,
 Jacobians and the error at the end against DOP853 at rtol 1e-13; then the compiled engine's own counts for
 the same step with its full state by BDF and by Dormand–Prince. Takes about a minute (scipy's BDF is slow in
@@ -25,7 +25,6 @@ from pathogait.analysis.normal import normal_walk
 from pathogait.analysis.request import AnalysisRequest
 from pathogait.control.constraints import ConstraintTargets
 from pathogait.control.sliding_mode import ControllerGains
-from pathogait.engine.compiled import kernel as fk
 from pathogait.engine.compiled import step as fast
 from pathogait.engine.options import SimulationOptions
 from pathogait.engine.walk import simulate
@@ -52,16 +51,7 @@ def main() -> int:
     x0, side, duration = walk.step_starts[args.step], walk.steps[args.step].stance_side, walk.steps[args.step].duration_s
     targets = ConstraintTargets.for_step(request.gait, modifier.knee_bias(side, request.gait.knee_bias_rad))
     limits, params, gains = modifier.torque_limits(side), BipedParameters(), ControllerGains()
-    p, lim = np.array(params.vector), np.array(limits, dtype=float)
-    w, ws = fast.step_constants(targets, gains, False), fk.workspace()
-    fk.start_errors(x0, p, w, ws)
-    cmd, app = np.empty(5), np.empty(5)
-
-    def f(t, x):
-        dx = np.empty(10)
-        fk.rhs(t, x, p, w, lim, ws, cmd, app, dx)
-        return dx
-
+    f = fast.full_state_rhs(x0, targets, limits, params, gains)
     end = solve_ivp(f, (0.0, duration), x0, method="DOP853", rtol=1e-13, atol=1e-14).y[:, -1]
     print(f"{args.preset} {args.severity:g} %, step {args.step} ({duration:.4f} s), rtol {args.rtol:g}")
     print(f"{'method':8s} {'steps':>6s} {'evals':>7s} {'Jacobians':>9s} {'|Δq| end':>9s} {'|Δq̇| end':>9s}")

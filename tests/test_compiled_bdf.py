@@ -11,7 +11,6 @@ from pathogait.analysis.request import AnalysisRequest
 from pathogait.control.constraints import ConstraintTargets
 from pathogait.control.sliding_mode import ControllerGains
 from pathogait.engine.compiled import bdf
-from pathogait.engine.compiled import kernel as fk
 from pathogait.engine.compiled import step as fast
 from pathogait.engine.options import SimulationOptions
 from pathogait.engine.walk import simulate
@@ -100,16 +99,7 @@ def test_a_limited_step_by_bdf_matches_a_tight_integration_of_the_same_step():
     assert step.t_end == pytest.approx(explicit.t_end, abs=1e-8)
     assert step.nfev < 0.5 * explicit.nfev
     # the same step by scipy's DOP853 at rtol 1e-12 on the compiled right-hand side, to the BDF's end time
-    p, lim = np.array(params.vector), np.array(limits, dtype=float)
-    w, ws = fast.step_constants(targets, gains, False), fk.workspace()
-    fk.start_errors(x0, p, w, ws)
-    cmd, app = np.empty(5), np.empty(5)
-
-    def f(t, x):
-        dx = np.empty(10)
-        assert fk.rhs(t, x, p, w, lim, ws, cmd, app, dx)
-        return dx
-
+    f = fast.full_state_rhs(x0, targets, limits, params, gains)
     tight = scipy.integrate.solve_ivp(f, (0.0, step.t_end), x0, method="DOP853", rtol=1e-12, atol=1e-13,
                                       dense_output=True)
     np.testing.assert_allclose(step.x_end, tight.y[:, -1], atol=2e-7)

@@ -118,6 +118,25 @@ def integrate_step(q0: np.ndarray, dq0: np.ndarray, targets: ConstraintTargets, 
         t0, on_surface = float(t_end), event == ode.SURFACE_REGAINED
 
 
+def full_state_rhs(x0: np.ndarray, targets: ConstraintTargets, limits: TorqueLimits, params: BipedParameters,
+                   gains: ControllerGains):
+    """The compiled full-state right-hand side f(t, x) → ẋ (10,) of the step starting at x0 (q, q̇), as a
+    Python function (for scipy's integrators: cross-checks and benchmarks). Raises ArithmeticError where
+    Γ or M is singular."""
+    p, lim = np.array(params.vector), np.array(limits, dtype=float)
+    w, ws = step_constants(targets, gains, False), fk.workspace()
+    fk.start_errors(np.asarray(x0, dtype=float), p, w, ws)
+    cmd, app = np.empty(5), np.empty(5)
+
+    def f(t, x):
+        dx = np.empty(10)
+        if not fk.rhs(t, np.asarray(x, dtype=float), p, w, lim, ws, cmd, app, dx):
+            raise ArithmeticError("Γ or M is singular")
+        return dx
+
+    return f
+
+
 def sample(step: CompiledStep, ts: np.ndarray):
     """(x (N, 10), commanded and applied torque (N, 5) N m, errors em (N, 4), ground reaction (N, 2) N) at ts (s),
     ascending; the last sample is the step's end state."""
