@@ -91,7 +91,8 @@ def integrate_step(q0: np.ndarray, dq0: np.ndarray, targets: ConstraintTargets, 
     surface while no limit binds and the full state while one does (and until s has decayed within the
     tolerances, ode.SURFACE_REGAINED); True for the surface throughout (exact only without muscle
     limits), False for the full state throughout. The tolerances are the options'
-    surface_rtol/surface_atol on the surface (they bound q only) and compiled_rtol/compiled_atol on the full state.
+    surface_rtol/surface_atol on the surface (they bound q only) and compiled_rtol/compiled_atol on the full state,
+    integrated by the options' full_state_method.
     """
     integrate, _ = ode.kernels()
     lim = np.array(limits, dtype=float)
@@ -100,6 +101,7 @@ def integrate_step(q0: np.ndarray, dq0: np.ndarray, targets: ConstraintTargets, 
                        options.gamma_sigma_min, options.max_joint_rate])
     p, w, stats = np.array(params.vector), step_constants(targets, gains, unlimited), np.zeros(2, dtype=np.int64)
     watch = surface is None and not unlimited
+    use_bdf = options.full_state_method == "bdf"
     on_surface = surface is not False
     x, t0, stretches, nfev, rejected = np.concatenate([q0, dq0]), 0.0, [], 0, 0
     while True:
@@ -107,13 +109,32 @@ def integrate_step(q0: np.ndarray, dq0: np.ndarray, targets: ConstraintTargets, 
                                                                                        options.compiled_atol)
         h_max = options.limit_watch_step_s if watch and on_surface else np.inf
         status, event, t_end, x, n, seg = integrate(x, t0, float(t_max), h_max, rtol, atol, p, w, lim, events,
-                                                    on_surface, watch, stats)
+                                                    on_surface, watch, use_bdf, stats)
         nfev, rejected = nfev + int(stats[0]), rejected + int(stats[1])
         if n:
             stretches.append(Stretch(t0, n, seg, on_surface))
         if event not in (ode.LIMIT_BINDS, ode.SURFACE_REGAINED):
             return CompiledStep(int(status), int(event), float(t_end), x, tuple(stretches), (p, w, lim), nfev, rejected)
         t0, on_surface = float(t_end), event == ode.SURFACE_REGAINED
+
+
+def full_state_rhs(x0: np.ndarray, targets: ConstraintTargets, limits: TorqueLimits, params: BipedParameters,
+                   gains: ControllerGains):
+    """The compiled full-state right-hand side f(t, x) → ẋ (10,) of the step starting at x0 (q, q̇), as a
+    Python function (for scipy's integrators: cross-checks and benchmarks). Raises ArithmeticError where
+    Γ or M is singular."""
+    p, lim = np.array(params.vector), np.array(limits, dtype=float)
+    w, ws = step_constants(targets, gains, False), fk.workspace()
+    fk.start_errors(np.asarray(x0, dtype=float), p, w, ws)
+    cmd, app = np.empty(5), np.empty(5)
+
+    def f(t, x):
+        dx = np.empty(10)
+        if not fk.rhs(t, np.asarray(x, dtype=float), p, w, lim, ws, cmd, app, dx):
+            raise ArithmeticError("Γ or M is singular")
+        return dx
+
+    return f
 
 
 def sample(step: CompiledStep, ts: np.ndarray):
