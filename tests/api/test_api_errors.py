@@ -4,23 +4,14 @@ from __future__ import annotations
 
 import pytest
 
+from contracts import assert_error
+
 from pathogait.api.schemas.requests import MAX_CUSTOM, MAX_SEVERITIES, MAX_SEVERITY_PCT, MAX_STEPS
 from pathogait.clinical.presets import PRESETS
 from pathogait.engine.options import SimulationOptions
 from pathogait.errors import PathogaitError
 
 POLIO_MAX = PRESETS["poliomyelitis"].max_severity_pct
-ERROR_KEYS = {"ok", "status", "error", "message", "errors"}
-
-
-def assert_error(r, status: int, field: str | None = None) -> dict:
-    """The pinned error body: ok false, the status repeated, a code, a message, the fields named."""
-    body = r.json()
-    assert r.status_code == status and set(body) == ERROR_KEYS
-    assert body["ok"] is False and body["status"] == status and isinstance(body["error"], str) and body["message"]
-    if field is not None:
-        assert field in [e["field"] for e in body["errors"]] and field in body["message"]
-    return body
 
 
 @pytest.fixture
@@ -124,13 +115,18 @@ def test_query_and_route_errors_share_the_shape(no_simulation):
     assert assert_error(no_simulation.get("/api/references/nobody"), 404, "ref_id")["error"] == "not_found"
 
 
-def test_an_unexpected_exception_is_a_500_in_the_same_shape(client, monkeypatch):
+@pytest.mark.parametrize("exc", [RuntimeError("bug"), PathogaitError("phases", "a core error escaping: a bug")])
+def test_an_unexpected_exception_is_a_500_with_an_id_that_is_logged(client, monkeypatch, caplog, exc):
     async def broken(*args):
-        raise RuntimeError("bug")
+        raise exc
 
     monkeypatch.setattr(client.app.state.pool, "run", broken)
-    body = assert_error(client.post("/api/simulate", json={"max_steps": 7}), 500)
-    assert body["error"] == "internal_error" and "bug" not in body["message"]
+    monkeypatch.setattr(client.app.state.cache, "size", 0)
+    with caplog.at_level("ERROR", logger="pathogait.api"):
+        body = assert_error(client.post("/api/simulate", json={"max_steps": 7}), 500)
+    assert body["error"] == "internal_error" and "bug" not in body["message"] and body["errors"] == []
+    logged = [r for r in caplog.records if body["id"] in r.getMessage()]
+    assert logged and logged[0].exc_info[1] is exc
 
 
 def test_the_step_limit_agrees_with_the_simulator():

@@ -8,6 +8,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from contracts import assert_error
+
 from pathogait.api.schemas.requests import SimulateIn, SweepIn
 from pathogait.clinical.pathology import ACTIONS, JOINTS, SIDES
 from pathogait.clinical.presets import PRESETS
@@ -64,8 +66,7 @@ def _check(r, schema, body):
     if r.status_code == 200:  # accepted only if the schema accepts it (a JSON null is no body)
         schema.model_validate_json(json.dumps({} if body is None else body))
     else:
-        error = r.json()
-        assert r.status_code == 422 and error["ok"] is False and error["errors"], error
+        assert_error(r, 422)
 
 
 @FUZZ

@@ -5,6 +5,9 @@ from __future__ import annotations
 import os
 import time
 
+from contracts import assert_error
+
+from pathogait.api.schemas.responses import SimulateOut
 from pathogait.api.services.pool import WorkerPool
 
 FAILS = {"gait": {"clearance": 0.5}}  # stops at once: a simulation that costs nothing
@@ -23,8 +26,7 @@ def test_a_full_pool_answers_503_with_retry_after(make_client):
         while c.get("/api/health").json()["busy"] == 0:
             time.sleep(0.01)
         r = c.post("/api/simulate", json={**FAILS, "max_steps": 2})
-        assert r.status_code == 503 and r.headers["retry-after"] == "7"
-        assert r.json()["error"] == "overloaded" and r.json()["ok"] is False
+        assert assert_error(r, 503)["error"] == "overloaded" and r.headers["retry-after"] == "7"
         assert c.post("/api/simulate", json=FAILS).headers["x-pathogait-cache"] == "hit"  # the cache still answers
         busy.result(timeout=10)
         assert c.post("/api/simulate", json={**FAILS, "max_steps": 2}).status_code == 200
@@ -44,6 +46,7 @@ def test_a_simulation_past_the_limit_reports_timeout_and_is_not_cached(make_clie
         began = time.monotonic()
         r = c.post("/api/simulate", json=slow)
         assert r.status_code == 200 and r.json()["status"] == "timeout" and time.monotonic() - began < 5
+        SimulateOut.model_validate_json(r.content)  # the timeout body is a declared simulation result
         assert "0.5 s limit" in r.json()["message"]
         assert r.json()["input"]["max_steps"] == 1 and r.json()["cycle"] is None
         again = c.post("/api/simulate?format=csv", json=slow)
@@ -63,7 +66,7 @@ def test_a_worker_that_dies_fails_its_request_cleanly_and_is_replaced(make_clien
 
         monkeypatch.setattr(pool, "run", crash)
         r = c.post("/api/simulate", json=FAILS)
-        assert r.status_code == 503 and r.json()["error"] == "worker_died" and "retry-after" in r.headers
+        assert assert_error(r, 503)["error"] == "worker_died" and "retry-after" in r.headers
         monkeypatch.setattr(pool, "run", real_run)
         assert c.post("/api/simulate", json=FAILS).json()["status"] in STOPPED
         assert c.get("/api/health").json()["workers_replaced"] == 1

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+from contracts import assert_error
+
 from pathogait import __version__
 from pathogait.clinical.norms import list_norms
 from pathogait.clinical.presets import PRESETS
@@ -41,12 +43,11 @@ def test_reference_curves_have_101_samples_with_units_and_provenance(client):
 def test_reference_options_and_unknown_ids(client):
     thigh = client.get("/api/references/fukuchi2018-adults", params={"hip": "thigh_inclination", "side": "right"})
     assert thigh.status_code == 200 and thigh.json()["hip"] == "thigh_inclination" and thigh.json()["side"] == "right"
-    missing = client.get("/api/references/nope")
-    assert missing.status_code == 404 and missing.json()["errors"][0]["field"] == "ref_id"
+    assert_error(client.get("/api/references/nope"), 404, "ref_id")
     child = next(r["id"] for r in list_norms() if r["group"] == "children")
-    lacking = client.get(f"/api/references/{child}", params={"side": "right"})
-    assert lacking.status_code == 422 and lacking.json()["errors"][0]["field"] == "side"
-    assert client.get("/api/references/fukuchi2018-adults", params={"hip": "pelvis"}).status_code == 422
+    assert_error(client.get(f"/api/references/{child}", params={"side": "right"}), 422, "side")
+    assert_error(client.get(f"/api/references/{child}", params={"hip": "thigh_inclination"}), 422, "hip")
+    assert_error(client.get("/api/references/fukuchi2018-adults", params={"hip": "pelvis"}), 422, "hip")
 
 
 def test_openapi_describes_fields_with_units(client):

@@ -12,6 +12,8 @@ import time
 import httpx
 import pytest
 
+from contracts import assert_error
+
 
 def _free_port() -> int:
     with socket.socket() as s:
@@ -57,6 +59,5 @@ def test_health_simulation_and_errors_over_http(server):
     r = httpx.post(url + "/api/simulate", json=body, timeout=60)
     assert r.status_code == 200 and r.json()["status"] in ("fell", "failed") and r.headers["x-pathogait-cache"] == "miss"
     assert httpx.post(url + "/api/simulate", json=body, timeout=60).headers["x-pathogait-cache"] == "hit"
-    bad = httpx.post(url + "/api/simulate", json={"gait": {"speed": -1}})
-    assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "gait.speed"
+    assert_error(httpx.post(url + "/api/simulate", json={"gait": {"speed": -1}}), 422, "gait.speed")
     assert "not installed" in httpx.get(url + "/").text

@@ -31,11 +31,17 @@ JOINT_OF = {"hip_flexion_deg": "hip", "knee_flexion_deg": "knee", "ankle_dorsifl
             "hip_moment_nm": "hip", "knee_moment_nm": "knee", "ankle_moment_nm": "ankle"}
 
 
-def pathology_for(request: AnalysisRequest, normal: SimulationResult) -> Pathology:
-    """The request's preset at its severity plus the custom modifiers."""
+def pathology_for(request: AnalysisRequest, normal: SimulationResult) -> Pathology | None:
+    """The request's preset at its severity plus the custom modifiers; None if the preset is defined from the
+    normal gait's knee-extension peak (the polio presets) and the normal gait completed no step."""
     peak = knee_extension_peak_nm(normal) if normal.steps else None
-    base = build_pathology(request.preset, request.severity_pct, request.side,
-                           knee_bias_rad=request.gait.knee_bias_rad, knee_extension_peak=peak)
+    try:
+        base = build_pathology(request.preset, request.severity_pct, request.side,
+                               knee_bias_rad=request.gait.knee_bias_rad, knee_extension_peak=peak)
+    except PathogaitError as exc:
+        if exc.field != "knee_extension_peak":
+            raise
+        return None
     return replace(base, modifiers=base.modifiers + tuple(request.custom))
 
 
@@ -54,27 +60,34 @@ def _effort_with_change(path: dict, normal: dict | None) -> dict:
     return out
 
 
-
 def analyse(request: AnalysisRequest, data_dir=None, params: BipedParameters = BipedParameters()) -> dict:
     """Simulate, normalise, compare; a walk that falls is reported with what was simulated."""
     reference = load_norms(request.reference, data_dir, hip=request.hip)
     normal = normal_walk(request.gait, request.gains, request.max_steps)
     pathology = pathology_for(request, normal)
-    result = normal if pathology.is_normal else simulate(
-        request.gait, modifier=pathology, gains=request.gains, options=SimulationOptions(max_steps=request.max_steps))
+    if pathology is None or pathology.is_normal:
+        result = normal
+    else:
+        result = simulate(request.gait, modifier=pathology, gains=request.gains,
+                          options=SimulationOptions(max_steps=request.max_steps))
     side = request.side
     out = {
         "input": request.canonical(),
         "preset": request.preset,
         "severity_pct": request.severity_pct,
-        "pathology": {"modifiers": [vars(m) for m in pathology.modifiers],
-                      "knee_bias_rad": dict(pathology.knee_bias_rad)},
+        "pathology": None if pathology is None else {"modifiers": [vars(m) for m in pathology.modifiers],
+                                                     "knee_bias_rad": dict(pathology.knee_bias_rad)},
+        "pathology_note": None,
         **simulation_summary(result),
         "normal": {"status": normal.status.value, "message": normal.message},
         "cycle": None, "cycle_note": None, "phases": None, "spatiotemporal": None, "effort": None,
         "comparison": None, "stick_figure": None,
         "reference_curves": norms_block(request.reference, data_dir, request.hip, params.total_mass_kg),
     }
+    if pathology is None:
+        out["pathology_note"] = out["message"] = (
+            f"{request.preset} is not simulated: its knee-extension cap is a fraction of the normal gait's peak, "
+            f"and the normal gait at these gait parameters completes no step ({normal.message})")
     try:
         legs = both_legs(result, side)
     except PathogaitError as exc:
@@ -102,7 +115,6 @@ def analyse(request: AnalysisRequest, data_dir=None, params: BipedParameters = B
                                      params, own)
     out["stick_figure"] = stick_figure(result, cycle, params)
     return out
-
 
 
 def _comparisons(cycle: LegCycle, normal: LegCycle | None, reference, params, model_phase_bounds) -> dict:

@@ -1,17 +1,20 @@
 """One JSON error body for every error, and the handlers that map exceptions to it.
 
-Shape (pinned by a test)::
+Shape (pinned by a test, declared as :class:`~pathogait.api.schemas.responses.ErrorOut`)::
 
     {"ok": false, "status": 422, "error": "invalid_input", "message": "gait.speed: ...",
-     "errors": [{"field": "gait.speed", "message": "..."}]}
+     "errors": [{"field": "gait.speed", "message": "..."}], "id": null}
 
-``errors`` lists the offending fields (dotted paths into the body, or the query/path parameter's name);
-it is empty for errors that concern no field.
+The taxonomy: only request validation fails a request with 422 (pydantic's, and :class:`InputError`), naming
+fields the request has (dotted paths into the body, ``body`` itself, or the query/path parameter's name);
+an overloaded pool or a dead worker is a 503 with Retry-After; anything else is a bug: a 500 whose ``id`` is
+also in the server log with the traceback. ``errors`` is empty for errors that concern no field.
 """
 
 from __future__ import annotations
 
 import logging
+import uuid
 from http import HTTPStatus
 
 from fastapi import FastAPI, Request
@@ -19,8 +22,8 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException
 
-from pathogait.api.services.pool import PoolFull, WorkerDied
-from pathogait.errors import PathogaitError
+from pathogait.api.services.pool import PoolFull, WorkerDied, WorkerError
+from pathogait.errors import InputError
 
 log = logging.getLogger("pathogait.api")
 
@@ -34,9 +37,10 @@ class FieldHTTPException(HTTPException):
 
 
 def error_response(status: int, message: str, errors: list[dict] = (), headers: dict | None = None,
-                   code: str | None = None) -> JSONResponse:
+                   code: str | None = None, error_id: str | None = None) -> JSONResponse:
     code = code or HTTPStatus(status).phrase.lower().replace(" ", "_").replace("-", "_")
-    body = {"ok": False, "status": status, "error": code, "message": message, "errors": list(errors)}
+    body = {"ok": False, "status": status, "error": code, "message": message, "errors": list(errors),
+            "id": error_id}
     return JSONResponse(body, status_code=status, headers=headers)
 
 
@@ -63,7 +67,7 @@ def _validation(request: Request, exc: RequestValidationError) -> JSONResponse:
     return field_errors(errors)
 
 
-def _core(request: Request, exc: PathogaitError) -> JSONResponse:
+def _input(request: Request, exc: InputError) -> JSONResponse:
     return field_errors([{"field": exc.field, "message": exc.detail}])
 
 
@@ -82,14 +86,19 @@ def _unavailable(request: Request, exc: Exception) -> JSONResponse:
 
 
 def _internal(request: Request, exc: Exception) -> JSONResponse:
-    log.error("internal error on %s %s: %s", request.method, request.url.path, exc, exc_info=exc)
-    return error_response(500, "internal server error", code="internal_error")
+    """A bug: logged with an id (and the worker's traceback, if it came from a worker) that the body repeats."""
+    error_id = uuid.uuid4().hex[:12]
+    where = f"\n{exc.args[0]}" if isinstance(exc, WorkerError) and exc.args else ""
+    log.error("internal error %s on %s %s: %r%s", error_id, request.method, request.url.path, exc, where,
+              exc_info=exc)
+    return error_response(500, f"internal server error (id {error_id}, logged)", code="internal_error",
+                          error_id=error_id)
 
 
 def install(app: FastAPI) -> None:
     """Register the handlers on ``app``."""
     app.add_exception_handler(RequestValidationError, _validation)
-    app.add_exception_handler(PathogaitError, _core)
+    app.add_exception_handler(InputError, _input)
     app.add_exception_handler(HTTPException, _http)
     app.add_exception_handler(PoolFull, _unavailable)
     app.add_exception_handler(WorkerDied, _unavailable)

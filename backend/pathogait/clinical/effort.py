@@ -5,22 +5,23 @@ from __future__ import annotations
 import numpy as np
 
 from pathogait.clinical.cycle import LegCycle
-from pathogait.clinical.phases import RANCHO_PHASES
+from pathogait.clinical.phases import RANCHO_PHASES, check_phase, is_empty
+
+MEASURES = ("rms_nm", "abs_impulse_nms", "positive_work_j", "negative_work_j")
 
 
 def effort(cycle: LegCycle, phases: dict[str, tuple[float, float]] | None = None) -> dict:
-    """Control effort per joint, over the cycle and per phase.
+    """Control effort per joint, over the cycle and per phase (bounds in % of the cycle).
 
     RMS torque (N m), ∫|τ| dt (N m s), positive and negative mechanical work ∫ max(P, 0) dt,
     ∫ min(P, 0) dt (J) with joint power P = moment × joint rate (both in the extension-positive convention).
+    A phase covers the time between its bounds (clinical.phases); an empty phase gives None for every measure.
     """
     phases = RANCHO_PHASES if phases is None else phases
+    for name, bounds in phases.items():
+        check_phase(name, bounds)
+    windows = {"cycle": (0.0, 100.0), **phases}
     t = cycle.time_s
-    pct = 100 * t / cycle.duration_s
-    windows = {"cycle": (0, len(t) - 1)}
-    for name, (a, b) in phases.items():
-        inside = np.flatnonzero((pct >= a) & (pct <= b))  # contiguous: t ascends
-        windows[name] = (inside[0], inside[-1]) if len(inside) else (0, 0)
     half_dt = 0.5 * np.diff(t)
     out = {}
     for joint, tau in cycle.torque_nm.items():
@@ -29,18 +30,15 @@ def effort(cycle: LegCycle, phases: dict[str, tuple[float, float]] | None = None
         # cumulative trapezoidal integrals: a window's integral is the difference at its ends
         cumulative = np.zeros_like(integrands)
         np.cumsum((integrands[:, 1:] + integrands[:, :-1]) * half_dt, axis=1, out=cumulative[:, 1:])
-        out[joint] = {name: _effort(t, cumulative, i, j) for name, (i, j) in windows.items()}
+        out[joint] = {name: _effort(t, cumulative, bounds, cycle.duration_s) for name, bounds in windows.items()}
     return out
 
 
-def _effort(t, cumulative, i, j) -> dict[str, float]:
-    """The effort measures over samples i..j from the cumulative integrals of τ², |τ|, max(P, 0), min(P, 0)."""
-    if j <= i:
-        return {"rms_nm": 0.0, "abs_impulse_nms": 0.0, "positive_work_j": 0.0, "negative_work_j": 0.0}
-    squared, absolute, positive, negative = cumulative[:, j] - cumulative[:, i]
-    return {
-        "rms_nm": float(np.sqrt(squared / (t[j] - t[i]))),
-        "abs_impulse_nms": float(absolute),
-        "positive_work_j": float(positive),
-        "negative_work_j": float(negative),
-    }
+def _effort(t, cumulative, bounds, duration_s) -> dict[str, float | None]:
+    """The measures between ``bounds`` (% of the cycle) from the cumulative integrals of τ², |τ|, P⁺, P⁻."""
+    if is_empty(bounds):
+        return dict.fromkeys(MEASURES)
+    start, end = (b / 100.0 * duration_s for b in bounds)
+    squared, absolute, positive, negative = (np.interp(end, t, c) - np.interp(start, t, c) for c in cumulative)
+    return dict(zip(MEASURES, (float(np.sqrt(max(squared, 0.0) / (end - start))), float(absolute),
+                               float(positive), float(negative))))

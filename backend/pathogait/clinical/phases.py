@@ -1,8 +1,18 @@
-"""Rancho Los Amigos phases: the human standard and the same phases placed from the model's own events."""
+"""Rancho Los Amigos phases: the human standard and the same phases placed from the model's own events.
+
+One rule for every consumer (comparison, effort, the result's JSON): a phase ``(start, end)`` in % of the
+cycle, 0 <= start <= end <= 100, holds the instants ``start <= p < end`` (a phase ending at 100 % also holds
+100 %); a phase with ``start == end`` is **empty** — it is still listed, at the instant it was placed, and every
+measure over it is NaN (null in JSON), never zero.
+"""
 
 from __future__ import annotations
 
 from types import MappingProxyType
+
+import numpy as np
+
+from pathogait.errors import PathogaitError
 
 #: Rancho Los Amigos phases, human standard (% of the cycle).
 RANCHO_PHASES = MappingProxyType({
@@ -13,13 +23,33 @@ RANCHO_PHASES = MappingProxyType({
 HUMAN_TOE_OFF_PCT = 62.0
 
 
+def is_empty(bounds: tuple[float, float]) -> bool:
+    """Whether the phase ``(start %, end %)`` holds no instant (start == end)."""
+    return bounds[0] == bounds[1]
+
+
+def check_phase(name: str, bounds: tuple[float, float]) -> None:
+    """Raise PathogaitError naming ``phases`` unless 0 <= start <= end <= 100."""
+    if not 0.0 <= bounds[0] <= bounds[1] <= 100.0:
+        raise PathogaitError("phases", f"phase '{name}' must satisfy 0 <= start <= end <= 100, got {bounds}")
+
+
+def phase_mask(percent: np.ndarray, bounds: tuple[float, float]) -> np.ndarray:
+    """The samples at ``percent`` (% of the cycle) inside the phase ``bounds`` (all False if it is empty)."""
+    if is_empty(bounds):
+        return np.zeros(len(percent), dtype=bool)
+    start, end = bounds
+    return (percent >= start) & ((percent < end) | ((end >= 100.0) & (percent == 100.0)))
+
+
 def model_phases(events: dict[str, float]) -> dict[str, tuple[float, float]]:
-    """Rancho phases placed from the model's events.
+    """Rancho phases placed from the model's events (% of the cycle).
 
     The model has no double support, heel rise or opposite toe-off, so the five stance phases keep their
     human proportions of stance (standard boundaries × toe-off / 62 %); the swing phases are bounded by the
     model's own toe-off, feet-adjacent and tibia-vertical events (standard swing proportions where an event
-    is missing).
+    is missing). When the tibia passes vertical before the feet are adjacent, mid swing is empty
+    ``(adjacent, adjacent)`` and terminal swing starts at feet adjacent.
     """
     toe_off = events["toe_off"]
     scale = toe_off / HUMAN_TOE_OFF_PCT
@@ -29,8 +59,7 @@ def model_phases(events: dict[str, float]) -> dict[str, tuple[float, float]]:
     def standard(p):
         return toe_off + (p - HUMAN_TOE_OFF_PCT) / (100 - HUMAN_TOE_OFF_PCT) * swing
 
-    adjacent = events.get("feet_adjacent", standard(75.0))
-    vertical = events.get("tibia_vertical", standard(87.0))
-    vertical = max(vertical, adjacent)
+    adjacent = float(events.get("feet_adjacent", standard(75.0)))
+    vertical = max(float(events.get("tibia_vertical", standard(87.0))), adjacent)
     out.update({"ISw": (toe_off, adjacent), "MSw": (adjacent, vertical), "TSw": (vertical, 100.0)})
     return out

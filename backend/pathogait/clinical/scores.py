@@ -18,11 +18,9 @@ from types import MappingProxyType
 import numpy as np
 
 from pathogait.clinical.norms import Curve, Norms
-from pathogait.clinical.phases import RANCHO_PHASES
+from pathogait.clinical.phases import RANCHO_PHASES, check_phase, is_empty, phase_mask
 from pathogait.errors import PathogaitError
 from pathogait.vocabulary import JOINTS
-
-#: Rancho Los Amigos phases, % of the gait cycle (human standard).
 
 
 def _cycle(values, name: str) -> np.ndarray:
@@ -87,13 +85,12 @@ def within_band(model, ref_mean, ref_sd, k: float = 1.0) -> float:
 
 
 def _phase_masks(phases: Mapping[str, tuple[float, float]], n: int) -> dict[str, np.ndarray]:
-    """Sample masks on an n-sample grid: start <= % < end (a phase ending at 100 % includes 100 %)."""
+    """Sample masks on an n-sample grid by :func:`~pathogait.clinical.phases.phase_mask` (empty phases: none)."""
     percent = np.linspace(0.0, 100.0, n)
     masks = {}
-    for name, (start, end) in phases.items():
-        if not 0.0 <= start < end <= 100.0:
-            raise PathogaitError("phases", f"phase '{name}' must satisfy 0 <= start < end <= 100, got {start}, {end}")
-        masks[name] = (percent >= start) & ((percent < end) | ((end == 100.0) & (percent == 100.0)))
+    for name, bounds in phases.items():
+        check_phase(name, bounds)
+        masks[name] = phase_mask(percent, bounds)
     return masks
 
 
@@ -102,7 +99,7 @@ def phase_deviations(model, ref_mean, ref_sd=None,
     """Mean of ``model - ref_mean`` per phase, in the curves' unit and (with ``ref_sd``) in SD units.
 
     phases : name -> (start %, end %); default :data:`RANCHO_PHASES`. Pass phases placed from the model's
-    own events to use those instead. A phase with no sample gives NaN.
+    own events to use those instead. An empty phase (start == end) or one with no sample gives NaN.
     Returns name -> {"start", "end", "mean_deviation", "mean_deviation_sd" (None without ``ref_sd``)}.
     """
     phases = RANCHO_PHASES if phases is None else phases
@@ -155,8 +152,12 @@ def _compare(model: dict[str, np.ndarray], means: Mapping[str, np.ndarray],
     gps = sagittal_gait_profile_score({j: m["gvs"] for j, m in per_joint.items()})
     result = {"joints": _json_ready(per_joint, "joints", nulls),
               "sagittal_gps": _json_ready(gps, "sagittal_gps", nulls)}
+    empty = [name for name, bounds in (RANCHO_PHASES if phases is None else phases).items() if is_empty(bounds)]
+    if empty:
+        notes.append(f"empty phase(s) {', '.join(empty)} (start == end): their deviations are null")
     if nulls:
-        notes.append("not computable (NaN samples or a constant curve), reported as null: " + ", ".join(nulls))
+        notes.append("not computable (an empty phase, NaN samples or a constant curve), reported as null: "
+                     + ", ".join(nulls))
     if sds is None:
         notes.append("the reference is a single curve without SD: SD-based measures are null")
     return {**result, "notes": notes}

@@ -13,7 +13,8 @@ from pathogait.analysis.request import AnalysisRequest
 from pathogait.api.deps import CacheDep, PoolDep, SettingsDep
 from pathogait.api.errors import FieldHTTPException
 from pathogait.api.schemas.responses import ErrorOut, HealthOut, PresetOut, ReferenceOut, ReferenceSummaryOut
-from pathogait.clinical.norms import HIP_OPTIONS, NORM_SIDES, list_norms, load_norms
+from pathogait.api.services.dispatch import requested_norms
+from pathogait.clinical.norms import HIP_OPTIONS, NORM_SIDES, list_norms
 from pathogait.clinical.presets import PRESETS
 
 router = APIRouter(tags=["meta"])
@@ -54,7 +55,7 @@ async def reference(ref_id: str, settings: SettingsDep,
     known = [r["id"] for r in await run_in_threadpool(list_norms, settings.data_dir)]
     if ref_id not in known:
         raise FieldHTTPException(404, "ref_id", f"unknown reference {ref_id!r}; available: {', '.join(known)}")
-    ref = await run_in_threadpool(load_norms, ref_id, settings.data_dir, hip, side)
+    ref = await requested_norms(ref_id, settings.data_dir, hip, side)
     curves: dict[str, dict] = {}
     for (joint, quantity), c in ref.curves.items():
         curves.setdefault(quantity, {})[joint] = {"unit": c.unit, "convention": c.convention, "mean": _values(c.mean),

@@ -1,11 +1,13 @@
-"""Response bodies, for the OpenAPI description (simulation bodies are sent as the core produced them)."""
+"""Response bodies: what openapi.json declares comes back (simulation bodies are encoded in the workers as the
+core produced them; the tests validate them against these models)."""
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, create_model
 
+from pathogait.clinical.phases import RANCHO_PHASES
 from pathogait.engine.results import Status
 
 #: Statuses of a simulation: the simulator's, and the server's wall-clock limit.
@@ -26,6 +28,7 @@ class ErrorOut(BaseModel):
     error: str = Field(description="machine-readable code: invalid_input, overloaded, worker_died, not_found, ...")
     message: str
     errors: list[FieldError] = Field(description="the offending fields (empty if none)")
+    id: str | None = Field(description="of a 500: the id under which the server logged the error")
 
 
 class HealthOut(BaseModel):
@@ -91,23 +94,302 @@ class ReferenceOut(BaseModel):
     curves: dict[str, dict[str, CurveOut]] = Field(description="quantity → joint → curve")
 
 
-class SimulateOut(BaseModel):
-    """Main keys of a simulation (see README): more keys are present, as pathogait.analysis.analyse returns."""
+class _Out(BaseModel):
+    """A response part: every key declared (an undeclared one fails validation)."""
 
-    model_config = ConfigDict(extra="allow")
+    model_config = ConfigDict(extra="forbid")
 
+
+class GaitOut(_Out):
+    step_length_m: float
+    speed_m_s: float
+    clearance_m: float
+    knee_bias_rad: float
+    step_length_reading: str
+    touchdown_separation_m: float = Field(description="distance between the feet at touchdown (m)")
+    parabola_c1_per_m: float = Field(description="swing-tip parabola coefficient c1 (1/m)")
+
+
+class ModifierOut(_Out):
+    joint: str
+    action: str
+    side: str
+    strength: float = Field(description="fraction of the commanded torque kept")
+    max_torque_nm: float | None = Field(description="cap on the torque magnitude (N m), null if none")
+
+
+class GainsOut(_Out):
+    law: str
+    alpha: list[float]
+    lam: list[float]
+    k: float
+    boundary: float
+    kd: float
+
+
+class ModelOut(_Out):
+    contact: str = Field(description="contact model of the stance foot")
+    controller: GainsOut
+
+
+class _InputCommon(_Out):
+    gait: GaitOut
+    preset: str
+    side: str
+    custom: list[ModifierOut]
+    reference: str
+    hip: str
+    max_steps: int
+    gains: GainsOut | None = Field(None, description="controller gains (older layout; see model)")
+    model: ModelOut | None = Field(None, description="contact model and controller")
+
+
+class InputOut(_InputCommon):
+    """The canonical request (defaults filled in): what the result depends on, and its cache key."""
+
+    severity_pct: float
+
+
+class PathologyOut(_Out):
+    modifiers: list[ModifierOut]
+    knee_bias_rad: dict[str, float] = Field(description="physical leg → stance-knee bias σ (rad) it walks with")
+
+
+class FailureOut(_Out):
+    cause: str = Field(description="machine-readable: fall-hip, fall-torso, strike-behind, scuff, flight, ...")
+    step: int
+    time_s: float
+    message: str
+
+
+class StepOut(_Out):
+    index: int
+    stance_side: str
+    duration_s: float
+    step_length_m: float
+    speed_m_s: float
+    impulse_ns: list[float] = Field(description="ground impulse on the landing tip (tangential, normal), N s")
+    trailing_lift_off_m_s: float
+    energy_before_j: float
+    energy_after_j: float
+    max_tracking_error: list[float]
+    peak_torque_nm: list[float]
+    min_normal_force_n: float
+    max_friction_ratio: float
+
+
+class NormalOut(_Out):
     status: Literal[STATUSES]
     message: str
-    input: dict[str, Any] = Field(description="the full canonical input the result depends on")
-    cycle: dict[str, Any] | None = Field(description="both legs' angles (deg) and moments (N m) on 0..100 %")
-    phases: dict[str, Any] | None
-    spatiotemporal: dict[str, Any] | None
-    comparison: dict[str, Any] | None = Field(description="against the reference and the model's normal gait")
-    effort: dict[str, Any] | None
-    steps: list[dict[str, Any]] = Field(description="per-step summaries")
 
 
-class SweepPointOut(BaseModel):
+class CurvesOut(_Out):
+    """The six clinical curves of a leg, 101 samples over 0..100 % of its cycle."""
+
+    hip_flexion_deg: list[float]
+    knee_flexion_deg: list[float]
+    ankle_dorsiflexion_deg: list[float]
+    hip_moment_nm: list[float]
+    knee_moment_nm: list[float]
+    ankle_moment_nm: list[float]
+
+
+class LegCurvesOut(CurvesOut):
+    toe_off_pct: float
+
+
+class CycleOut(CurvesOut):
+    percent: list[float]
+    side: str = Field(description="the leg of the curves at this level")
+    legs: dict[str, LegCurvesOut] = Field(description="both legs' cycles")
+    normal: dict[str, LegCurvesOut] | None = Field(description="the model's normal gait, null if it does not walk")
+    events_pct: dict[str, float]
+
+
+class PhaseOut(_Out):
+    name: str
+    start_pct: float
+    end_pct: float = Field(description="equal to start_pct for an empty phase (clinical.phases)")
+
+
+class PhasesOut(_Out):
+    standard: list[PhaseOut]
+    model: list[PhaseOut] = Field(description="placed from the model's events")
+    model_toe_off_pct: float
+    human_toe_off_pct: float
+
+
+class SpatiotemporalOut(_Out):
+    step_time_s: float
+    stance_step_time_s: float
+    swing_step_time_s: float
+    stride_time_s: float
+    cadence_steps_per_min: float
+    step_length_m: float
+    stride_length_m: float
+    speed_m_s: float
+    stance_pct: float
+
+
+class EffortOut(_Out):
+    """Effort over a window; null over an empty phase."""
+
+    rms_nm: float | None
+    abs_impulse_nms: float | None
+    positive_work_j: float | None
+    negative_work_j: float | None
+
+
+JointEffortOut = create_model(
+    "JointEffortOut", __base__=_Out,
+    cycle=(EffortOut, ...), change_from_normal_pct=(float | None, ...),
+    **{name: (EffortOut, ...) for name in RANCHO_PHASES})
+
+
+class PhaseDeviationOut(_Out):
+    start: float
+    end: float
+    mean_deviation: float | None
+    mean_deviation_sd: float | None
+
+
+class JointScoresOut(_Out):
+    samples: int
+    gvs: float | None
+    correlation: float | None
+    timing_shift_percent: float | None
+    within_1sd_percent: float | None
+    phases: dict[str, PhaseDeviationOut]
+
+
+class CurveComparisonOut(_Out):
+    joints: dict[str, JointScoresOut]
+    sagittal_gps: float | None
+    notes: list[str] = Field(description="what could not be computed (reported as null) and why")
+
+
+class ReferenceLabelOut(_Out):
+    id: str
+    title: str
+    group: str
+    population: str
+    side: str
+    hip: str
+
+
+class ReferenceComparisonOut(CurveComparisonOut):
+    reference: ReferenceLabelOut
+    quantity: str
+    units: dict[str, str]
+    conventions: dict[str, str]
+
+
+class PercentileOut(_Out):
+    score: float
+    percentile: float
+    z: float
+    normal_mean: float
+    normal_sd: float
+    n_normal: int
+    n_excluded: int
+    quantity: str
+    joints: list[str]
+    method: str
+
+
+class ComparisonOut(_Out):
+    reference: ReferenceComparisonOut
+    reference_moments: ReferenceComparisonOut
+    model_normal: CurveComparisonOut | None = Field(description="null if the model's normal gait does not walk")
+    model_normal_moments: CurveComparisonOut | None
+    percentile: PercentileOut | None = Field(description="null for children or a null sagittal GPS")
+
+
+class PointPathOut(_Out):
+    x: list[float]
+    y: list[float]
+
+
+class StickFigureOut(_Out):
+    percent: list[float]
+    stance_side: list[str]
+    points: dict[str, PointPathOut]
+
+
+class ReferenceCurveOut(_Out):
+    mean: list[float | None]
+    sd: list[float | None]
+    unit: str
+    convention: str
+
+
+class ReferenceCurvesOut(BaseModel):
+    """The reference's labels, and per quantity (angle, moment, power…) its curves by joint."""
+
+    model_config = ConfigDict(extra="allow")
+    __pydantic_extra__: dict[str, dict[str, ReferenceCurveOut]]
+
+    id: str
+    title: str
+    group: str
+    population: str
+    n: int
+
+
+class FirstViolationOut(_Out):
+    step: int
+    time_s: float
+
+
+class ContactOut(_Out):
+    """How the walk used the ground (present when the contact model reports it)."""
+
+    model: str
+    violated: bool
+    min_normal_force_n: float
+    negative_normal_share_pct: float
+    first_violation: FirstViolationOut | None
+    max_friction_ratio: float
+    friction_above_1_share_pct: float
+
+
+class SimulateOut(_Out):
+    """One analysis (pathogait.analysis.analyse), or what a simulation stopped at the time limit reports.
+
+    A part the analysis could not compute for this request is null, with the reason in ``message``,
+    ``cycle_note``, ``pathology_note`` or the comparison's ``notes``.
+    """
+
+    input: InputOut
+    preset: str
+    severity_pct: float
+    pathology: PathologyOut | None = Field(description="null if the preset is not defined at these gait "
+                                                       "parameters (see pathology_note)")
+    pathology_note: str | None
+    status: Literal[STATUSES]
+    message: str
+    converged: bool
+    period_steps: int | None
+    failure: FailureOut | None
+    gait: GaitOut | None = Field(description="the gait parameters walked (null for a timeout)")
+    step_period_s: float | None
+    cadence_steps_per_min: float | None
+    speed_m_s: float | None
+    step_length_m: float | None
+    steps: list[StepOut] = Field(description="per-step summaries")
+    normal: NormalOut | None = Field(description="the model's normal gait at these parameters (null: timeout)")
+    cycle: CycleOut | None = Field(description="both legs' angles (deg) and moments (N m) on 0..100 %")
+    cycle_note: str | None
+    phases: PhasesOut | None
+    spatiotemporal: SpatiotemporalOut | None
+    effort: dict[str, dict[str, JointEffortOut]] | None = Field(description="leg → joint → window → effort")
+    comparison: ComparisonOut | None = Field(description="against the reference and the model's normal gait")
+    stick_figure: StickFigureOut | None
+    reference_curves: ReferenceCurvesOut | None
+    contact: ContactOut | None = None
+
+
+class SweepPointOut(_Out):
     severity_pct: float
     status: Literal[STATUSES]
     message: str
@@ -117,7 +399,7 @@ class SweepPointOut(BaseModel):
     step_time_s: float | None
 
 
-class ThresholdOut(BaseModel):
+class ThresholdOut(_Out):
     walkable_up_to_pct: float | None = Field(description="largest severity found walking (None: not even 0 %)")
     fails_at_pct: float | None = Field(description="smallest severity found not walking (None: walks at max)")
     tolerance_pct: float
@@ -125,8 +407,14 @@ class ThresholdOut(BaseModel):
     probes: list[SweepPointOut] = Field(description="the bisection's extra evaluations")
 
 
-class SweepOut(BaseModel):
-    input: dict[str, Any]
+class SweepInputOut(_InputCommon):
+    """The canonical sweep request: the common request and the severities (%)."""
+
+    severities: list[float]
+
+
+class SweepOut(_Out):
+    input: SweepInputOut
     preset: str
     side: str
     points: list[SweepPointOut]

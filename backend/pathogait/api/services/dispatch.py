@@ -14,29 +14,47 @@ from starlette.concurrency import run_in_threadpool
 
 from pathogait.analysis import sweep
 from pathogait.analysis.request import AnalysisRequest
-from pathogait.api.schemas.responses import TIMEOUT
+from pathogait.api.schemas.responses import TIMEOUT, SimulateOut
 from pathogait.api.services import worker as jobs
 from pathogait.api.services.cache import ResultCache
 from pathogait.api.services.pool import CallTimeout, WorkerPool
 from pathogait.api.services.worker import encode
-from pathogait.clinical.norms import load_norms
+from pathogait.clinical.norms import Norms, load_norms
+from pathogait.errors import InputError, PathogaitError
 
 
 def cache_key(kind: str, canonical: dict) -> str:
     return kind + ":" + json.dumps(canonical, sort_keys=True, allow_nan=False)
 
 
+#: The request fields that name what load_norms is asked for (the names of its arguments too).
+REFERENCE_FIELDS = ("reference", "hip", "side")
+
+
+async def requested_norms(ref_id: str, data_dir, hip: str, side: str = "both") -> Norms:
+    """The reference a request names; InputError (→ 422) for an unknown id or an option it lacks.
+
+    These are the only checks of a request that need the data folder (a setting), so the schema cannot do them.
+    """
+    try:
+        return await run_in_threadpool(load_norms, ref_id, data_dir, hip, side)
+    except PathogaitError as exc:
+        if exc.field not in REFERENCE_FIELDS:
+            raise  # the data folder itself is broken: a 500
+        raise InputError(exc.field, exc.detail) from None
+
+
 async def check_reference(request: AnalysisRequest, data_dir) -> None:
-    """Raise PathogaitError (→ 422) for an unknown reference or an option it lacks, before queuing."""
-    await run_in_threadpool(load_norms, request.reference, data_dir, request.hip)
+    """Validate the request's reference and hip option before queuing (see :func:`requested_norms`)."""
+    await requested_norms(request.reference, data_dir, request.hip)
 
 
 def timeout_result(request: AnalysisRequest, exc: CallTimeout) -> dict:
-    """What a simulation stopped by the wall-clock limit reports (the analysis' keys, nothing simulated)."""
-    return {"status": TIMEOUT, "message": f"{exc}: the server stopped it (PATHOGAIT_SIM_TIMEOUT_S)",
+    """What a simulation stopped by the wall-clock limit reports: every key of SimulateOut, nothing simulated."""
+    nothing = {name: None for name, field in SimulateOut.model_fields.items() if field.is_required()}
+    return {**nothing, "status": TIMEOUT, "message": f"{exc}: the server stopped it (PATHOGAIT_SIM_TIMEOUT_S)",
             "input": request.canonical(), "preset": request.preset, "severity_pct": request.severity_pct,
-            "cycle": None, "cycle_note": None, "phases": None, "spatiotemporal": None, "effort": None,
-            "comparison": None, "stick_figure": None, "steps": []}
+            "converged": False, "steps": []}
 
 
 async def analysis(pool: WorkerPool, request: AnalysisRequest, data_dir) -> tuple[bytes, bool]:

@@ -3,9 +3,11 @@
 Each worker is a spawned process serving ``func(*args)`` calls over its own pipe, one at a time, once it has
 imported the ``preload`` modules (its start-up does not count against the limit of its first call). Requests are
 admitted while fewer than ``size + queue_size`` are in the pool (else :class:`PoolFull`); a call that runs past
-``timeout_s`` kills its worker (:class:`CallTimeout`); a worker that dies fails its call (:class:`WorkerDied`).
-Either way the worker is replaced. A :class:`~pathogait.errors.PathogaitError` raised by the call is raised
-again in the caller; any other exception becomes :class:`WorkerError` carrying the worker's traceback.
+``timeout_s`` kills its worker (:class:`CallTimeout`); a worker that dies during a call fails that call
+(:class:`WorkerDied`, not retried: a call that kills its worker would kill the next one too). Either way the
+worker is replaced. A worker found dead when a call is about to be sent to it (it died while idle) is replaced
+first, so the call, which lost nothing, runs on the fresh worker. An exception raised by the call becomes
+:class:`WorkerError` carrying the worker's traceback; the worker lives on.
 Workers are spawned (not forked), so the program's main module must be importable without side effects
 (``if __name__ == "__main__":``), as with any spawned multiprocessing.
 """
@@ -20,8 +22,6 @@ import signal
 import traceback
 from concurrent.futures import ThreadPoolExecutor
 from typing import Any, Callable
-
-from pathogait.errors import PathogaitError
 
 _CONTEXT = multiprocessing.get_context("spawn")  # no fork of a threaded server
 #: A worker that has not imported its preload modules by then is treated as dead.
@@ -54,8 +54,6 @@ def _serve(conn, preload: tuple[str, ...]) -> None:
         func, args = message
         try:
             reply = ("ok", func(*args))
-        except PathogaitError as exc:
-            reply = ("invalid", (exc.field, exc.detail))
         except Exception:  # reported to the caller, the worker lives on
             reply = ("error", traceback.format_exc())
         conn.send(reply)
@@ -128,17 +126,14 @@ class WorkerPool:
         """``func(*args)`` in a worker (``func`` must be importable by name), within ``timeout_s``."""
         worker = await self._idle.get()
         try:
+            if worker.process.exitcode is not None:  # died while idle: nothing of this call is lost
+                worker = await self._replace(worker)
             kind, payload = await self._call(worker, func, args)
         except BaseException:
-            self._workers.discard(worker)
-            await asyncio.get_running_loop().run_in_executor(None, worker.stop)
-            worker = self._spawn()
-            self.replaced += 1
+            worker = await self._replace(worker)
             raise
         finally:
             self._idle.put_nowait(worker)
-        if kind == "invalid":
-            raise PathogaitError(*payload)
         if kind == "error":
             raise WorkerError(payload)
         return payload
@@ -159,6 +154,13 @@ class WorkerPool:
         except (EOFError, OSError):
             await loop.run_in_executor(None, worker.process.join, 1.0)
             raise WorkerDied(f"the worker process exited (exit code {worker.process.exitcode})") from None
+
+    async def _replace(self, worker: _Worker) -> _Worker:
+        """Stop ``worker`` (if it still runs) and return a fresh one in its place."""
+        self._workers.discard(worker)
+        await asyncio.get_running_loop().run_in_executor(None, worker.stop)
+        self.replaced += 1
+        return self._spawn()
 
     def _spawn(self) -> _Worker:
         worker = _Worker(self.preload)
