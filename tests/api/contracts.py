@@ -17,7 +17,7 @@ def assert_error(r, status: int, field: str | None = None) -> dict:
         assert field in [e["field"] for e in body["errors"]] and field in body["message"], body
     if status == 422:
         assert body["errors"], body
-        assert_fields_in_request(r, body)
+        assert_fields_in_request(body, r.request.content, r.request.url.params)
     if status == 500:
         assert isinstance(body["id"], str) and body["id"] in body["message"], body
     else:
@@ -25,16 +25,16 @@ def assert_error(r, status: int, field: str | None = None) -> dict:
     return body
 
 
-def assert_fields_in_request(r, body: dict) -> None:
-    """Every field of the 422 ``body`` is ``body``, a query parameter of the request or a path into its JSON body
-    (whose last step may be absent only for a missing required field)."""
+def assert_fields_in_request(body: dict, content: bytes | None, params) -> None:
+    """Every field of the 422 ``body`` is ``body``, one of the request's query ``params`` or a path into its JSON
+    ``content`` (whose last step may be absent only for a missing required field)."""
     try:
-        sent = json.loads(r.request.content) if r.request.content else None
+        sent = json.loads(content) if content else None
     except ValueError:
         sent = None
     for error in body["errors"]:
         field = error["field"]
-        if field == "body" or field in r.request.url.params:
+        if field == "body" or field in params:
             continue
         missing_ok = error["message"] == "Field required"
         assert _resolves(sent, field.split("."), missing_ok), f"{field!r} is not in the request {sent!r}"

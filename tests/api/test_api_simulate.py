@@ -8,6 +8,7 @@ import io
 import pytest
 
 from pathogait.analysis.request import AnalysisRequest
+from pathogait.api.schemas.responses import SimulateOut
 from pathogait.clinical.cycle import ANGLES, MOMENTS
 
 #: Cannot walk (a 0.5 m swing-tip parabola): it stops at the first step within milliseconds, a real simulation
@@ -25,6 +26,7 @@ def walk(client):
 
 
 def test_walk_returns_the_full_analysis(walk):
+    SimulateOut.model_validate_json(walk.content)
     body = walk.json()
     assert body["status"] == "walking-not-converged" and len(body["steps"]) == 3
     assert body["cycle"]["percent"] == list(range(101))
@@ -63,6 +65,7 @@ def test_csv_export_has_one_row_per_percent_and_a_column_per_leg_and_curve(clien
 def test_a_gait_that_cannot_walk_is_a_200_with_its_status_and_what_was_simulated(client):
     r = client.post("/api/simulate", json=FAILS)
     assert r.status_code == 200
+    SimulateOut.model_validate_json(r.content)
     body = r.json()
     assert body["status"] in ("fell", "failed") and body["message"].startswith(f"{body['status']} at step 1")
     assert body["failure"]["step"] == 1 and body["cycle"] is None and body["cycle_note"]
@@ -105,3 +108,24 @@ def test_custom_modifiers_and_hip_reach_the_core(client, requests_seen):
     assert [(m.joint, m.strength, m.max_torque_nm) for m in request.custom] == [("ankle", 0.5, None),
                                                                                 ("hip", 1.0, 30)]
     assert request.gait.step_length_m == 0.7 and request.gait.step_length_reading.value == "printed"
+
+
+def test_a_walk_whose_model_mid_swing_is_empty_answers_200_with_null_deviations(client):
+    """Issue 16: the tibia passes vertical before the feet are adjacent, so the model's MSw is empty."""
+    r = client.post("/api/simulate", json={"gait": {"step_length": 0.8, "speed": 0.8, "clearance": 0.02,
+                                                    "knee_bias": -0.1}, "max_steps": 6})
+    assert r.status_code == 200
+    out = SimulateOut.model_validate_json(r.content)
+    msw = next(p for p in out.phases.model if p.name == "MSw")
+    assert msw.start_pct == msw.end_pct
+    assert out.comparison.model_normal.joints["knee"].phases["MSw"].mean_deviation is None
+    assert out.effort["right"]["knee"].MSw.abs_impulse_nms is None
+    assert out.effort["right"]["knee"].TSw.abs_impulse_nms > 0  # the swing's end still has its effort
+
+
+def test_a_polio_preset_whose_normal_gait_completes_no_step_is_a_200_saying_so(client):
+    r = client.post("/api/simulate", json={"gait": {"clearance": 0.5}, "pathology": {"preset": "poliomyelitis"}})
+    assert r.status_code == 200
+    out = SimulateOut.model_validate_json(r.content)
+    assert out.status == out.normal.status == "failed" and out.pathology is None and out.cycle is None
+    assert out.message == out.pathology_note and "normal gait" in out.pathology_note

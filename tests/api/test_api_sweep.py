@@ -5,6 +5,7 @@ from __future__ import annotations
 import time
 
 from pathogait.analysis import sweep
+from pathogait.api.schemas.responses import SweepOut
 from pathogait.api.services import worker as jobs
 
 FAILS = {"clearance": 0.5}  # no severity walks; each stops at once
@@ -14,6 +15,7 @@ def test_a_real_sweep_of_a_gait_that_cannot_walk(client):
     r = client.post("/api/sweep", json={"preset": "myelodysplasia", "side": "left", "severities": [100, 50],
                                         "gait": FAILS, "max_steps": 2})
     assert r.status_code == 200 and r.headers["x-pathogait-cache"] == "miss"
+    SweepOut.model_validate_json(r.content)
     body = r.json()
     assert [p["severity_pct"] for p in body["points"]] == [50, 100]
     assert all(p["status"] in ("fell", "failed") and not p["walking"] for p in body["points"])
@@ -70,7 +72,9 @@ def test_a_point_past_the_limit_is_a_timeout_and_the_sweep_is_not_cached(make_cl
 
         monkeypatch.setattr(pool, "run", run)
         body = {"preset": "poliomyelitis", "severities": [0, 100]}
-        out = c.post("/api/sweep", json=body).json()
+        r = c.post("/api/sweep", json=body)
+        SweepOut.model_validate_json(r.content)  # timeouts are declared points
+        out = r.json()
         assert [p["status"] for p in out["points"]] == ["walking-converged", "timeout"]
         assert out["threshold"]["walkable_up_to_pct"] < 60 <= out["threshold"]["fails_at_pct"]
         assert c.post("/api/sweep", json=body).headers["x-pathogait-cache"] == "miss"

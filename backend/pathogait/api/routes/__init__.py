@@ -3,7 +3,9 @@
 from fastapi import APIRouter
 
 from pathogait.api.routes import meta, simulate, sweep
+from pathogait.api.schemas.responses import ErrorOut
 
-api_router = APIRouter(prefix="/api")
+#: Any route can meet a bug: a 500 whose id is in the server log.
+api_router = APIRouter(prefix="/api", responses={500: {"model": ErrorOut, "description": "a bug (id logged)"}})
 for module in (meta, simulate, sweep):
     api_router.include_router(module.router)
