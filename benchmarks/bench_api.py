@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import collections
 import itertools
 import os
 import shlex
@@ -35,11 +36,12 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-def start_server(workers: int) -> tuple[subprocess.Popen, str]:
+def start_server(workers: int, queue_size: int = 64) -> tuple[subprocess.Popen, str]:
+    """`pathogait serve` on a free loopback port, once it answers; ``(process, url)``."""
     port = _free_port()
     process = subprocess.Popen([sys.executable, "-m", "pathogait.cli", "serve", "--host", "127.0.0.1", "--port",
                                 str(port), "--workers", str(workers)], stdout=subprocess.DEVNULL,
-                               stderr=subprocess.DEVNULL, env={**os.environ, "PATHOGAIT_QUEUE_SIZE": "64"})
+                               stderr=subprocess.DEVNULL, env={**os.environ, "PATHOGAIT_QUEUE_SIZE": str(queue_size)})
     url = f"http://127.0.0.1:{port}"
     for _ in range(600):
         try:
@@ -52,31 +54,42 @@ def start_server(workers: int) -> tuple[subprocess.Popen, str]:
 
 
 async def phase(url: str, clients: int, seconds: float, body_of) -> dict:
-    """``clients`` loops posting ``body_of(i)`` until ``seconds`` have passed; latencies in ms."""
+    """``clients`` loops posting ``body_of(i)`` until ``seconds`` have passed; latencies in ms.
+
+    ``statuses`` counts the answers by HTTP status ("transport" for none); ``no_retry_after`` the 503s without
+    a Retry-After header; ``ok_p50``… the percentiles of the 200s alone.
+    """
     latencies: list[float] = []
-    errors = 0
+    ok_latencies: list[float] = []
+    statuses: collections.Counter = collections.Counter()
+    no_retry_after = 0
     counter = itertools.count()
     deadline = time.perf_counter() + seconds
 
     async def client(http: httpx.AsyncClient):
-        nonlocal errors
+        nonlocal no_retry_after
         while time.perf_counter() < deadline:
             began = time.perf_counter()
             try:
                 r = await http.post(url + "/api/simulate", json=body_of(next(counter)))
-                ok = r.status_code == 200
+                status = r.status_code
+                no_retry_after += status == 503 and "retry-after" not in r.headers
             except httpx.HTTPError:
-                ok = False
+                status = "transport"
             latencies.append(1000 * (time.perf_counter() - began))
-            errors += not ok
+            statuses[status] += 1
+            if status == 200:
+                ok_latencies.append(latencies[-1])
 
     began = time.perf_counter()
     async with httpx.AsyncClient(timeout=600) as http:
         await asyncio.gather(*(client(http) for _ in range(clients)))
     elapsed = time.perf_counter() - began
     p50, p95, p99 = np.percentile(latencies, [50, 95, 99]) if latencies else (float("nan"),) * 3
-    return {"requests": len(latencies), "errors": errors, "throughput": len(latencies) / elapsed,
-            "p50": p50, "p95": p95, "p99": p99}
+    ok50, ok95, ok99 = np.percentile(ok_latencies, [50, 95, 99]) if ok_latencies else (float("nan"),) * 3
+    return {"requests": len(latencies), "errors": len(latencies) - statuses[200],
+            "throughput": len(latencies) / elapsed, "p50": p50, "p95": p95, "p99": p99, "statuses": dict(statuses), "no_retry_after": no_retry_after,
+            "elapsed_s": elapsed, "ok_p50": ok50, "ok_p95": ok95, "ok_p99": ok99}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -35,12 +35,17 @@ def _check_phases(out: SimulateOut) -> None:
             assert any(phase.name in note for note in normal.notes)
 
 
+def _answer(client, path: str, body: dict, model):
+    """The 200 answer to ``body``, validated against the declared response ``model``."""
+    r = client.post(path, json=body)
+    assert r.status_code == 200, (body, r.text)
+    return model.model_validate_json(r.content)
+
+
 @settings(max_examples=40, **SEEDED)
 @given(body=simulate_bodies())
 def test_every_valid_simulation_answers_200_with_a_declared_body(client, body):
-    r = client.post("/api/simulate", json=body)
-    assert r.status_code == 200, (body, r.text)
-    out = SimulateOut.model_validate_json(r.content)
+    out = _answer(client, "/api/simulate", body, SimulateOut)
     event(f"status {out.status}")  # pytest --hypothesis-show-statistics lists what the examples covered
     event("pathology not defined" if out.pathology is None else "with a cycle" if out.cycle else "no cycle")
     assert (out.input.preset, out.input.side, out.input.reference, out.input.hip, out.input.max_steps) == (
@@ -54,7 +59,5 @@ def test_every_valid_simulation_answers_200_with_a_declared_body(client, body):
 @settings(max_examples=8, **SEEDED)
 @given(body=sweep_bodies())
 def test_every_valid_sweep_answers_200_with_a_declared_body(client, body):
-    r = client.post("/api/sweep", json=body)
-    assert r.status_code == 200, (body, r.text)
-    out = SweepOut.model_validate_json(r.content)
+    out = _answer(client, "/api/sweep", body, SweepOut)
     assert [p.severity_pct for p in out.points] == sorted(set(body["severities"]))
