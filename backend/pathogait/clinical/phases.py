@@ -51,9 +51,12 @@ def model_phases(events: dict[str, float]) -> dict[str, tuple[float, float]]:
     is missing). When the tibia passes vertical before the feet are adjacent, mid swing is empty
     ``(adjacent, adjacent)`` and terminal swing starts at feet adjacent.
     """
-    toe_off = events["toe_off"]
-    scale = toe_off / HUMAN_TOE_OFF_PCT
-    out = {name: (a * scale, b * scale) for name, (a, b) in RANCHO_PHASES.items() if b <= HUMAN_TOE_OFF_PCT}
+    toe_off = float(events["toe_off"])
+
+    def stance(p):  # exactly toe_off at the human toe-off, so that stance and swing phases meet
+        return toe_off if p == HUMAN_TOE_OFF_PCT else p * toe_off / HUMAN_TOE_OFF_PCT
+
+    out = {name: (stance(a), stance(b)) for name, (a, b) in RANCHO_PHASES.items() if b <= HUMAN_TOE_OFF_PCT}
     swing = 100.0 - toe_off
 
     def standard(p):
