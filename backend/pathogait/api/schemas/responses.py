@@ -206,15 +206,15 @@ class CycleOut(CurvesOut):
     events_pct: dict[str, float]
 
 
-class PhaseOut(_Out):
+class PlacedPhaseOut(_Out):
     name: str
     start_pct: float
     end_pct: float = Field(description="equal to start_pct for an empty phase (clinical.phases)")
 
 
 class PhasesOut(_Out):
-    standard: list[PhaseOut]
-    model: list[PhaseOut] = Field(description="placed from the model's events")
+    standard: list[PlacedPhaseOut]
+    model: list[PlacedPhaseOut] = Field(description="placed from the model's events")
     model_toe_off_pct: float
     human_toe_off_pct: float
 
@@ -353,6 +353,16 @@ class ContactOut(_Out):
     friction_above_1_share_pct: float
 
 
+class SweepPointOut(_Out):
+    severity_pct: float
+    status: Literal[STATUSES]
+    message: str
+    walking: bool
+    sagittal_gps_deg: float | None
+    effort_abs_impulse_nms: dict[str, float] | None = Field(description="∫|τ| dt per joint and total (N m s)")
+    step_time_s: float | None
+
+
 class SimulateOut(_Out):
     """One analysis (pathogait.analysis.analyse), or what a simulation stopped at the time limit reports.
 
@@ -387,16 +397,7 @@ class SimulateOut(_Out):
     stick_figure: StickFigureOut | None
     reference_curves: ReferenceCurvesOut | None
     contact: ContactOut | None = None
-
-
-class SweepPointOut(_Out):
-    severity_pct: float
-    status: Literal[STATUSES]
-    message: str
-    walking: bool
-    sagittal_gps_deg: float | None
-    effort_abs_impulse_nms: dict[str, float] | None = Field(description="∫|τ| dt per joint and total (N m s)")
-    step_time_s: float | None
+    summary: SweepPointOut | None = Field(None, description="what a sweep reports of this analysis")
 
 
 class ThresholdOut(_Out):
