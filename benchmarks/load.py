@@ -180,6 +180,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if not 1 <= args.clients <= 64 or not 0 < args.seconds <= 120 or not 1 <= args.workers <= 8:
         parser.error("--clients must be in 1..64, --seconds in (0, 120], --workers in 1..8")
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))  # stopped from outside: still stop the servers
     print("command:", shlex.join([sys.executable, *sys.argv]))
     print(f"{args.workers} workers, queue {QUEUE_SIZE}, {args.clients} clients, max_steps {args.max_steps}")
     results: list[bool] = []
