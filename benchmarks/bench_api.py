@@ -88,8 +88,8 @@ async def phase(url: str, clients: int, seconds: float, body_of) -> dict:
     p50, p95, p99 = np.percentile(latencies, [50, 95, 99]) if latencies else (float("nan"),) * 3
     ok50, ok95, ok99 = np.percentile(ok_latencies, [50, 95, 99]) if ok_latencies else (float("nan"),) * 3
     return {"requests": len(latencies), "errors": len(latencies) - statuses[200],
-            "throughput": len(latencies) / elapsed, "p50": p50, "p95": p95, "p99": p99, "statuses": dict(statuses), "no_retry_after": no_retry_after,
-            "elapsed_s": elapsed, "ok_p50": ok50, "ok_p95": ok95, "ok_p99": ok99}
+            "throughput": len(latencies) / elapsed, "p50": p50, "p95": p95, "p99": p99,
+            "statuses": dict(statuses), "no_retry_after": no_retry_after, "elapsed_s": elapsed, "ok_p50": ok50, "ok_p95": ok95, "ok_p99": ok99}
 
 
 def main(argv: list[str] | None = None) -> int:

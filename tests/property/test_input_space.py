@@ -28,7 +28,8 @@ def _check_phases(out: SimulateOut) -> None:
             continue
         event(f"empty model phase {phase.name}")
         for leg in out.effort.values():
-            assert all(value is None for joint in leg.values() for value in getattr(joint, phase.name).model_dump().values())
+            windows = [getattr(joint, phase.name).model_dump() for joint in leg.values()]
+            assert all(value is None for window in windows for value in window.values())
         normal = out.comparison.model_normal
         if normal is not None:
             assert all(j.phases[phase.name].mean_deviation is None for j in normal.joints.values())

@@ -47,7 +47,8 @@ def _values(array: np.ndarray) -> list:
     return [None if np.isnan(v) else float(v) for v in array]
 
 
-@router.get("/references/{ref_id}", response_model=ReferenceOut, responses={404: {"model": ErrorOut}, 422: {"model": ErrorOut}})
+@router.get("/references/{ref_id}", response_model=ReferenceOut,
+            responses={404: {"model": ErrorOut}, 422: {"model": ErrorOut}})
 async def reference(ref_id: str, settings: SettingsDep,
                     hip: Literal[HIP_OPTIONS] = Query("flexion", description="hip as flexion or thigh inclination"),
                     side: Literal[NORM_SIDES] = Query("both", description="both sides averaged per subject, or one leg")) -> dict:
