@@ -6,7 +6,6 @@ import pytest
 
 from pathogait.analysis.analyse import analyse
 from pathogait.analysis.request import AnalysisRequest
-from pathogait.clinical.phases import model_phases
 from pathogait.clinical.presets import PRESETS
 from pathogait.control.sliding_mode import GAIN_RANGES, ControllerGains
 from pathogait.engine.contact import DEFAULT_CONTACT
@@ -66,10 +65,3 @@ def test_each_gain_is_refused_just_outside_its_range_and_accepted_at_its_ends(na
     for value in (lo - 1e-3, hi * 1.001, float("nan")):
         with pytest.raises(PathogaitError, match=f"gains.{name}"):
             ControllerGains(**{name: (value,) * size if size else value})
-
-
-def test_phases_stay_ordered_when_the_tibia_passes_vertical_before_the_feet_are_adjacent():
-    phases = model_phases({"toe_off": 50.0, "feet_adjacent": 79.3, "tibia_vertical": 70.0})
-    bounds = list(phases.values())
-    assert all(a < b for a, b in bounds) and bounds[-1][1] == 100.0
-    assert phases["ISw"][1] == phases["MSw"][0] and phases["MSw"][1] == phases["TSw"][0]

@@ -17,7 +17,8 @@ from pathogait.api.errors import FieldHTTPException
 from pathogait.api.schemas.requests import GaitIn, ModifierIn, PathologyIn, SimulateIn, SweepIn
 from pathogait.api.schemas.responses import (ErrorOut, HealthOut, MetaOut, PresetOut, ReferenceOut,
                                              ReferenceSummaryOut)
-from pathogait.clinical.norms import HIP_OPTIONS, NORM_SIDES, list_norms, load_norms
+from pathogait.api.services.dispatch import requested_norms
+from pathogait.clinical.norms import HIP_OPTIONS, NORM_SIDES, list_norms
 from pathogait.clinical.pathology import ACTIONS
 from pathogait.clinical.phases import HUMAN_TOE_OFF_PCT, PHASE_LONG_NAMES, RANCHO_PHASES
 from pathogait.clinical.presets import PAPER_SEVERITY_PCT, PRESETS
@@ -126,7 +127,8 @@ def _values(array: np.ndarray) -> list:
     return [None if np.isnan(v) else float(v) for v in array]
 
 
-@router.get("/references/{ref_id}", response_model=ReferenceOut, responses={404: {"model": ErrorOut}})
+@router.get("/references/{ref_id}", response_model=ReferenceOut,
+            responses={404: {"model": ErrorOut}, 422: {"model": ErrorOut}})
 async def reference(ref_id: str, settings: SettingsDep,
                     hip: Literal[HIP_OPTIONS] = Query("flexion", description="hip as flexion or thigh inclination"),
                     side: Literal[NORM_SIDES] = Query("both", description="both sides averaged per subject, or one leg")) -> dict:
@@ -134,7 +136,7 @@ async def reference(ref_id: str, settings: SettingsDep,
     known = [r["id"] for r in await run_in_threadpool(list_norms, settings.data_dir)]
     if ref_id not in known:
         raise FieldHTTPException(404, "ref_id", f"unknown reference {ref_id!r}; available: {', '.join(known)}")
-    ref = await run_in_threadpool(load_norms, ref_id, settings.data_dir, hip, side)
+    ref = await requested_norms(ref_id, settings.data_dir, hip, side)
     curves: dict[str, dict] = {}
     for (joint, quantity), c in ref.curves.items():
         curves.setdefault(quantity, {})[joint] = {"unit": c.unit, "convention": c.convention, "mean": _values(c.mean),
