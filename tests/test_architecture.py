@@ -9,18 +9,20 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "backend" / "pathogait"
 
-#: Each layer and what it may import from pathogait (besides itself). The shared words (vocabulary, errors)
-#: are open to every layer; the entry points (cli, __main__, the package's public API) may import anything.
+#: Each layer and what it may import from pathogait (besides itself). The shared words (vocabulary, errors) and
+#: the shipped folders (resources) are open to every layer; the entry points (cli, __main__, the package's public
+#: API) may import anything.
 ALLOWED = {
-    "physics": {"errors", "vocabulary"},
-    "control": {"physics", "errors", "vocabulary"},
-    "engine": {"control", "physics", "errors", "vocabulary"},
-    "clinical": {"engine", "control", "physics", "errors", "vocabulary"},
-    "analysis": {"clinical", "engine", "control", "physics", "errors", "vocabulary"},
-    "paper": {"analysis", "clinical", "engine", "control", "physics", "errors", "vocabulary"},
-    "api": {"analysis", "clinical", "engine", "control", "physics", "errors", "vocabulary", "__init__"},
+    "physics": {"errors", "vocabulary", "resources"},
+    "control": {"physics", "errors", "vocabulary", "resources"},
+    "engine": {"control", "physics", "errors", "vocabulary", "resources"},
+    "clinical": {"engine", "control", "physics", "errors", "vocabulary", "resources"},
+    "analysis": {"clinical", "engine", "control", "physics", "errors", "vocabulary", "resources"},
+    "paper": {"analysis", "clinical", "engine", "control", "physics", "errors", "vocabulary", "resources"},
+    "api": {"analysis", "clinical", "engine", "control", "physics", "errors", "vocabulary", "resources", "__init__"},
     "errors": set(),
     "vocabulary": set(),
+    "resources": set(),
 }
 ENTRY_POINTS = {"cli", "__main__", "__init__"}
 

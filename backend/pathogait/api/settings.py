@@ -1,7 +1,8 @@
 """Server settings: one pydantic-settings object read from ``PATHOGAIT_*`` environment variables.
 
 Every field is documented in README, "REST API" (a test checks it). ``None`` means "derived": workers =
-the machine's cores, data and frontend folders resolved like :func:`pathogait.clinical.norms.resolve_data_dir`.
+the machine's cores, data and frontend folders = those shipped with the package
+(:func:`pathogait.resources.shipped_folder`).
 """
 
 from __future__ import annotations
@@ -12,6 +13,8 @@ from typing import Annotated
 
 from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
+
+from pathogait.resources import shipped_folder
 
 ENV_PREFIX = "PATHOGAIT_"
 
@@ -32,8 +35,9 @@ class Settings(BaseSettings):
     max_body_bytes: int = Field(65_536, ge=1024, le=16 * 2**20, description="largest accepted request body")
     cors_origins: Annotated[list[str], NoDecode] = Field(
         default_factory=list, description="origins allowed cross-origin (comma-separated; default none)")
-    data_dir: Path | None = Field(None, description="folder holding reference/ (default <repo>/data)")
-    frontend_dir: Path | None = Field(None, description="the dashboard's static files (default <repo>/frontend)")
+    data_dir: Path | None = Field(None, description="folder holding reference/ (default: shipped with the package)")
+    frontend_dir: Path | None = Field(None,
+                                      description="the dashboard's static files (default: shipped with the package)")
 
     @field_validator("cors_origins", mode="before")
     @classmethod
@@ -48,5 +52,4 @@ class Settings(BaseSettings):
 
     @property
     def frontend_path(self) -> Path:
-        default = Path(__file__).resolve().parents[3] / "frontend"
-        return Path(self.frontend_dir or default).resolve()
+        return Path(self.frontend_dir).resolve() if self.frontend_dir else shipped_folder("frontend")

@@ -20,6 +20,7 @@ import numpy as np
 import pandas as pd
 
 from pathogait.errors import PathogaitError
+from pathogait.resources import shipped_folder
 from pathogait.vocabulary import SIDES
 
 PERCENT = np.linspace(0.0, 100.0, 101)
@@ -83,10 +84,9 @@ class Norms:
 
 
 def resolve_data_dir(data_dir: str | os.PathLike | None = None) -> Path:
-    """``data_dir``, else env ``PATHOGAIT_DATA_DIR``, else ``<repo>/data``; resolved to an absolute path."""
-    if data_dir is None:
-        data_dir = os.environ.get("PATHOGAIT_DATA_DIR") or Path(__file__).resolve().parents[3] / "data"
-    return Path(data_dir).resolve()
+    """``data_dir``, else env ``PATHOGAIT_DATA_DIR``, else the data shipped with the package (or the checkout's
+    ``data/``, :func:`pathogait.resources.shipped_folder`); resolved to an absolute path."""
+    return shipped_folder("data") if data_dir is None else Path(data_dir).resolve()
 
 
 def _catalogue(root: Path) -> pd.DataFrame:
