@@ -80,7 +80,9 @@ export const api = {
   health: (signal) => getJSON("/api/health", signal),
   presets: (signal) => getJSON("/api/presets", signal),
   references: (signal) => getJSON("/api/references", signal),
+  // the page's answer: lean (no reference_curves: reference.js has them; floats to 6 significant digits)
   simulate: (body, signal) => postJSON("/api/simulate", body, signal),
+  simulateFull: (body, signal) => postJSON("/api/simulate?detail=full", body, signal),
   simulateCSV: (body, signal) => postCSV("/api/simulate?format=csv", body, signal),
   sweep: (body, signal) => postJSON("/api/sweep", body, signal),
 };

@@ -33,8 +33,9 @@ export async function downloadCSV(state) {
   saveBlob(new Blob([text], { type: "text/csv" }), fileName(state, "csv"));
 }
 
-/** The full simulation result as JSON. */
-export function downloadJSON(state, result) {
+/** The full simulation result as JSON (`?detail=full`, a cached request on the server). */
+export async function downloadJSON(state) {
+  const result = await api.simulateFull(simulateBody(state));
   saveBlob(new Blob([JSON.stringify(result, null, 1)], { type: "application/json" }), fileName(state, "json"));
 }
 

@@ -139,7 +139,8 @@ function bindButtons() {
     runner.cancel();
     $("busy-text").textContent = page.result ? "Cancelled: the previous result is shown" : "Cancelled";
   });
-  $("download-json").addEventListener("click", () => page.result && downloadJSON(page.state, page.result));
+  $("download-json").addEventListener("click",
+    () => page.result && downloadJSON(page.state).catch((e) => renderError($("status"), e)));
   $("download-csv").addEventListener("click", () => downloadCSV(page.state).catch((e) => renderError($("status"), e)));
   $("copy-link").addEventListener("click", async () => {
     try {

@@ -23,6 +23,12 @@ def get_cache(request: Request) -> ResultCache:
     return request.app.state.cache
 
 
+def get_lean_cache(request: Request) -> ResultCache:
+    """The lean bodies (pathogait.api.lean) of the cached results, under the same keys."""
+    return request.app.state.lean_cache
+
+
 SettingsDep = Annotated[Settings, Depends(get_settings)]
 PoolDep = Annotated[WorkerPool, Depends(get_pool)]
 CacheDep = Annotated[ResultCache, Depends(get_cache)]
+LeanCacheDep = Annotated[ResultCache, Depends(get_lean_cache)]

@@ -1,4 +1,4 @@
-"""POST /api/simulate: one analysis, as JSON or as the gait cycle in CSV; cached."""
+"""POST /api/simulate: one analysis, as JSON (lean by default, or full) or as the gait cycle in CSV; cached."""
 
 from __future__ import annotations
 
@@ -6,9 +6,11 @@ import json
 from typing import Literal
 
 from fastapi import APIRouter, Query, Response
+from starlette.concurrency import run_in_threadpool
 
-from pathogait.api.deps import CacheDep, PoolDep, SettingsDep
+from pathogait.api.deps import CacheDep, LeanCacheDep, PoolDep, SettingsDep
 from pathogait.api.export import cycle_csv
+from pathogait.api.lean import lean_body
 from pathogait.api.schemas.requests import SimulateIn
 from pathogait.api.schemas.responses import ErrorOut, SimulateOut
 from pathogait.api.services import dispatch as runs
@@ -20,17 +22,24 @@ ERRORS = {422: {"model": ErrorOut}, 503: {"model": ErrorOut, "description": "ove
 
 @router.post("/simulate", response_model=SimulateOut, responses={
     **ERRORS, 200: {"content": {"text/csv": {}}, "description": "the analysis (JSON), or its gait cycle (CSV)"}})
-async def simulate(pool: PoolDep, cache: CacheDep, settings: SettingsDep, body: SimulateIn | None = None,
-                   format: Literal["json", "csv"] = Query("json", description="json: the analysis; csv: its cycle")
-                   ) -> Response:
+async def simulate(pool: PoolDep, cache: CacheDep, lean_cache: LeanCacheDep, settings: SettingsDep,
+                   body: SimulateIn | None = None,
+                   format: Literal["json", "csv"] = Query("json", description="json: the analysis; csv: its cycle"),
+                   detail: Literal["lean", "full"] = Query(
+                       "lean", description="lean: without reference_curves (see GET /api/references/{id}), floats "
+                                           "to 6 significant digits; full: the analysis as computed")) -> Response:
     """Simulate a gait (normal if the body is empty), normalise, compare; a fall is a 200 with status fell."""
     request = (body or SimulateIn()).to_core()
     key = runs.cache_key("simulate", request.canonical())
-    (content, _), hit = await cache.get_or_compute(
+    (full, cacheable), hit = await cache.get_or_compute(
         key, lambda: runs.analysis(pool, request, settings.data_dir), keep=lambda value: value[1])
     headers = {CACHE_HEADER: "hit" if hit else "miss"}
     if format == "csv":
-        out = json.loads(content)
+        out = json.loads(full)
         headers["X-Pathogait-Status"] = out["status"]
         return Response(cycle_csv(out), media_type="text/csv", headers=headers)
-    return Response(content, media_type="application/json", headers=headers)
+    if detail == "full":
+        return Response(full, media_type="application/json", headers=headers)
+    lean, _ = await lean_cache.get_or_compute(key, lambda: run_in_threadpool(lean_body, full),
+                                              keep=lambda _: cacheable)
+    return Response(lean, media_type="application/json", headers=headers)

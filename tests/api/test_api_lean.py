@@ -1,0 +1,81 @@
+"""POST /api/simulate's lean default body and gzip: what is dropped and shortened, and the size on the wire."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+
+from pathogait.api.lean import DROPPED, EXACT, SIGNIFICANT_DIGITS
+
+#: The normal gait with the default number of steps: the answer the dashboard asks for first.
+NORMAL: dict = {}
+#: The issue's goal for that answer with gzip (bytes on the wire).
+WIRE_LIMIT_BYTES = 40_000
+
+
+@pytest.fixture(scope="module")
+def answers(client):
+    lean = client.post("/api/simulate", json=NORMAL, headers={"Accept-Encoding": "gzip"})
+    full = client.post("/api/simulate", params={"detail": "full"}, json=NORMAL, headers={"Accept-Encoding": "gzip"})
+    assert lean.status_code == full.status_code == 200
+    return lean, full
+
+
+def _pairs(lean, full, path=""):
+    """Every (path, lean value, full value) of the lean tree, with full's matching value."""
+    if isinstance(full, dict):
+        assert set(lean) == set(full), path
+        for key in full:
+            yield from _pairs(lean[key], full[key], f"{path}.{key}")
+    elif isinstance(full, list):
+        assert len(lean) == len(full), path
+        for i, (a, b) in enumerate(zip(lean, full)):
+            yield from _pairs(a, b, f"{path}[{i}]")
+    else:
+        yield path, lean, full
+
+
+def test_lean_is_full_without_reference_curves_and_with_floats_shortened(answers):
+    lean, full = (r.json() for r in answers)
+    assert full["reference_curves"]["id"] == full["input"]["reference"] and full["status"].startswith("walking")
+    assert all(key not in lean for key in DROPPED)
+    assert all(lean[key] == full[key] for key in EXACT)
+    floats = 0
+    for path, a, b in _pairs({k: v for k, v in lean.items() if k not in EXACT},
+                             {k: v for k, v in full.items() if k not in DROPPED + EXACT}):
+        if isinstance(b, float):
+            floats += 1
+            assert a == float(f"{b:.{SIGNIFICANT_DIGITS}g}"), path
+            assert math.isclose(a, b, rel_tol=0.5 * 10 ** (1 - SIGNIFICANT_DIGITS)), path
+        else:
+            assert a == b and type(a) is type(b), path
+    assert floats > 1000  # the cycle, stick figure, comparisons: the bulk of the answer
+
+
+def test_answers_are_gzipped_and_a_normal_gait_is_small_on_the_wire(answers):
+    lean, full = answers
+    for r in answers:
+        assert r.headers["content-encoding"] == "gzip" and r.headers["x-pathogait-cache"] in ("hit", "miss")
+    assert lean.num_bytes_downloaded <= WIRE_LIMIT_BYTES < len(full.content)
+    assert full.num_bytes_downloaded < len(full.content)
+
+
+def test_lean_and_full_bodies_are_each_byte_identical_for_identical_requests(client, answers):
+    lean, full = answers
+    again = client.post("/api/simulate", json={"max_steps": 40})
+    again_full = client.post("/api/simulate?detail=full", json={"pathology": {"preset": "normal"}})
+    assert again.headers["x-pathogait-cache"] == again_full.headers["x-pathogait-cache"] == "hit"
+    assert again.content == lean.content and again_full.content == full.content
+    assert json.loads(again_full.content)["reference_curves"]
+
+
+def test_a_small_answer_is_not_compressed(client):
+    r = client.get("/api/health", headers={"Accept-Encoding": "gzip"})
+    assert r.status_code == 200 and "content-encoding" not in r.headers
+
+
+def test_detail_accepts_only_lean_or_full(client):
+    r = client.post("/api/simulate?detail=everything", json=NORMAL)
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == "detail"
