@@ -1,4 +1,4 @@
-"""The application factory: routes under /api, error handlers, limits, gzip, CORS, the dashboard at /."""
+"""The application factory: routes under /api, error handlers, limits, gzip, CORS, /docs, the dashboard at /."""
 
 from __future__ import annotations
 
@@ -11,6 +11,7 @@ from fastapi.middleware.gzip import GZipMiddleware
 from pathogait import __version__
 from pathogait.api import errors
 from pathogait.api.body_limit import BodyLimit
+from pathogait.api.docs import add_docs
 from pathogait.api.frontend import mount_frontend
 from pathogait.api.routes import api_router
 from pathogait.api.services.cache import ResultCache
@@ -38,12 +39,14 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         finally:
             await pool.close()
 
-    app = FastAPI(title="pathogait", version=__version__, description=DESCRIPTION, lifespan=lifespan)
+    app = FastAPI(title="pathogait", version=__version__, description=DESCRIPTION, lifespan=lifespan,
+                  docs_url=None, redoc_url=None)
     app.state.settings = settings
     app.state.cache = ResultCache(settings.cache_size)
     app.state.lean_cache = ResultCache(settings.cache_size)
     errors.install(app)
     app.include_router(api_router)
+    add_docs(app)
     app.add_middleware(BodyLimit, max_bytes=settings.max_body_bytes)
     app.add_middleware(GZipMiddleware, minimum_size=GZIP_MIN_BYTES, compresslevel=6)
     if settings.cors_origins:
