@@ -21,6 +21,7 @@ const page = {
   presets: new Map(),
   normals: new Map(), // normalBody JSON → cycle legs of the model's normal gait
   timings: [], // ms from a request (e.g. slider release) to the plots drawn
+  warming: false, // the server said "warming" at start-up and no result has come yet
 };
 let controls;
 let stick;
@@ -47,7 +48,8 @@ function setBusy(busy) {
   }
   busySince = performance.now();
   const tick = () => {
-    $("busy-text").textContent = `Simulating… ${((performance.now() - busySince) / 1000).toFixed(0)} s`;
+    const what = page.warming ? "Preparing the simulator (first start only)…" : "Simulating…";
+    $("busy-text").textContent = `${what} ${((performance.now() - busySince) / 1000).toFixed(0)} s`;
   };
   tick();
   busyTimer = setInterval(tick, 500);
@@ -75,6 +77,7 @@ const refsOf = (state) => referenceCurves(state.reference, state.hip).catch(() =
 async function show(result, state, info) {
   const receivedAt = performance.now();
   page.result = result;
+  page.warming = false;
   rememberNormal(state, result);
   const normal = result.cycle ? null : normalOf(state);
   const refs = result.reference_curves ? null : await refsOf(state);
@@ -205,6 +208,7 @@ async function boot() {
   sweep.setInputs(page.state.sweep, maxSeverity);
   sweep.ran = page.state.sweep.run;
   sweep.concurrency = Math.max(1, Math.min(4, health.workers || 2));
+  page.warming = health.status === "warming"; // the server builds its compiled kernels: the first answer waits
   await sweep.draw();
   sweep.bindClicks();
   syncURL();

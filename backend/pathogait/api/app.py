@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import asyncio
+import logging
+import time
 from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
@@ -15,17 +18,23 @@ from pathogait.api.docs import add_docs
 from pathogait.api.frontend import mount_frontend
 from pathogait.api.routes import api_router
 from pathogait.api.services.cache import ResultCache
+from pathogait.api.services import worker as jobs
 from pathogait.api.services.pool import WorkerPool
 from pathogait.api.settings import Settings
 
+LOG = logging.getLogger("pathogait.api")
 #: Bodies at least this large are gzipped for clients that accept it (a simulation's, Plotly.js, ...).
 GZIP_MIN_BYTES = 1024
 DESCRIPTION = ("Pathological gait from a five-link biped walking simulator (Ephanov & Hurmuzlu 2001): simulate a "
                "gait with muscle weakness, normalise it to the gait cycle, compare it with human reference data.")
 
 
-def create_app(settings: Settings | None = None) -> FastAPI:
-    """A new application; its worker pool starts and stops with the application's lifespan."""
+def create_app(settings: Settings | None = None, warm_up: bool = False) -> FastAPI:
+    """A new application; its worker pool starts and stops with the application's lifespan.
+
+    warm_up: build the compiled kernels in every worker as soon as the pool starts (pathogait serve does);
+    until they are built, /api/health says "warming" and simulations wait (:func:`pathogait.api.deps.warmed`).
+    """
     settings = settings or Settings()
 
     @asynccontextmanager
@@ -34,9 +43,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                           preload=("pathogait.api.services.worker",))
         await pool.start()
         app.state.pool = pool
+        app.state.warm_up = asyncio.ensure_future(_warm_up(pool)) if warm_up else None
         try:
             yield
         finally:
+            if app.state.warm_up is not None:
+                app.state.warm_up.cancel()
             await pool.close()
 
     app = FastAPI(title="pathogait", version=__version__, description=DESCRIPTION, lifespan=lifespan,
@@ -54,3 +66,17 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                            allow_headers=["Content-Type"], expose_headers=["X-Pathogait-Cache", "Retry-After"])
     mount_frontend(app, settings.frontend_path)
     return app
+
+
+async def _warm_up(pool: WorkerPool) -> None:
+    """One worker builds the kernels (numba writes them to its cache), then the others load them, together.
+    A failure is logged and left to the requests (each worker then builds the kernels on its first call)."""
+    started = time.perf_counter()
+    try:
+        await pool.run(jobs.warm_up)
+        await asyncio.gather(*(pool.run(jobs.warm_up) for _ in range(pool.size - 1)))
+    except Exception:
+        LOG.exception("warming up the simulator failed; simulations will build the kernels themselves")
+    else:
+        LOG.info("simulator ready in %.1f s (compiled kernels built or loaded in %d workers)",
+                 time.perf_counter() - started, pool.size)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import asyncio
 from typing import Annotated
 
 from fastapi import Depends, Request
@@ -26,6 +27,19 @@ def get_cache(request: Request) -> ResultCache:
 def get_lean_cache(request: Request) -> ResultCache:
     """The lean bodies (pathogait.api.lean) of the cached results, under the same keys."""
     return request.app.state.lean_cache
+
+
+def warming(request: Request) -> bool:
+    """Whether the workers are still building the compiled kernels (``create_app(warm_up=True)``)."""
+    task = request.app.state.warm_up
+    return task is not None and not task.done()
+
+
+async def warmed(request: Request) -> None:
+    """Wait until the warm-up is over (a dependency of the simulation routes: no worker builds the kernels
+    twice, and none is taken from the warm-up)."""
+    if warming(request):
+        await asyncio.wait([request.app.state.warm_up])
 
 
 SettingsDep = Annotated[Settings, Depends(get_settings)]

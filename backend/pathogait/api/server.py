@@ -17,5 +17,5 @@ def run(host: str | None = None, port: int | None = None, workers: int | None = 
     shown = f"[{settings.host}]" if ":" in settings.host else settings.host
     print(f"pathogait {__version__}: serving the dashboard and API on "
           f"http://{shown}:{settings.port}/ ({settings.worker_count} simulation workers)", flush=True)
-    uvicorn.run(create_app(settings), host=settings.host, port=settings.port, log_level="info")
+    uvicorn.run(create_app(settings, warm_up=True), host=settings.host, port=settings.port, log_level="info")
     return 0

@@ -5,12 +5,12 @@ from __future__ import annotations
 from typing import Literal
 
 import numpy as np
-from fastapi import APIRouter, Query
+from fastapi import APIRouter, Query, Request
 from starlette.concurrency import run_in_threadpool
 
 from pathogait import __version__
 from pathogait.analysis.request import AnalysisRequest
-from pathogait.api.deps import CacheDep, PoolDep, SettingsDep
+from pathogait.api.deps import CacheDep, PoolDep, SettingsDep, warming
 from pathogait.api.errors import FieldHTTPException
 from pathogait.api.schemas.responses import ErrorOut, HealthOut, PresetOut, ReferenceOut, ReferenceSummaryOut
 from pathogait.clinical.norms import HIP_OPTIONS, NORM_SIDES, list_norms, load_norms
@@ -21,11 +21,12 @@ _DEFAULT = AnalysisRequest()
 
 
 @router.get("/health", response_model=HealthOut)
-def health(pool: PoolDep, cache: CacheDep) -> dict:
-    """Server status and version, worker pool and cache counters."""
-    return {"status": "ok", "version": __version__, "workers": pool.size, "busy": pool.busy,
-            "admitted": pool.admitted, "capacity": pool.size + pool.queue_size, "workers_replaced": pool.replaced,
-            "cache_entries": len(cache), "cache_hits": cache.hits, "cache_misses": cache.misses}
+def health(request: Request, pool: PoolDep, cache: CacheDep) -> dict:
+    """Server status ("warming" while the workers build the compiled kernels), version, pool and cache counters."""
+    return {"status": "warming" if warming(request) else "ok", "version": __version__, "workers": pool.size,
+            "busy": pool.busy, "admitted": pool.admitted, "capacity": pool.size + pool.queue_size,
+            "workers_replaced": pool.replaced, "cache_entries": len(cache), "cache_hits": cache.hits,
+            "cache_misses": cache.misses}
 
 
 @router.get("/presets", response_model=list[PresetOut])

@@ -5,17 +5,17 @@ from __future__ import annotations
 import json
 from typing import Literal
 
-from fastapi import APIRouter, Query, Response
+from fastapi import APIRouter, Depends, Query, Response
 from starlette.concurrency import run_in_threadpool
 
-from pathogait.api.deps import CacheDep, LeanCacheDep, PoolDep, SettingsDep
+from pathogait.api.deps import CacheDep, LeanCacheDep, PoolDep, SettingsDep, warmed
 from pathogait.api.export import cycle_csv
 from pathogait.api.lean import lean_body
 from pathogait.api.schemas.requests import SimulateIn
 from pathogait.api.schemas.responses import ErrorOut, SimulateOut
 from pathogait.api.services import dispatch as runs
 
-router = APIRouter(tags=["simulation"])
+router = APIRouter(tags=["simulation"], dependencies=[Depends(warmed)])
 CACHE_HEADER = "X-Pathogait-Cache"
 ERRORS = {422: {"model": ErrorOut}, 503: {"model": ErrorOut, "description": "overloaded (see Retry-After)"}}
 

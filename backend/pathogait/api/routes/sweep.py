@@ -2,15 +2,15 @@
 
 from __future__ import annotations
 
-from fastapi import APIRouter, Response
+from fastapi import APIRouter, Depends, Response
 
-from pathogait.api.deps import CacheDep, PoolDep, SettingsDep
+from pathogait.api.deps import CacheDep, PoolDep, SettingsDep, warmed
 from pathogait.api.routes.simulate import CACHE_HEADER, ERRORS
 from pathogait.api.schemas.requests import SweepIn
 from pathogait.api.schemas.responses import SweepOut
 from pathogait.api.services import dispatch as runs
 
-router = APIRouter(tags=["simulation"])
+router = APIRouter(tags=["simulation"], dependencies=[Depends(warmed)])
 
 
 @router.post("/sweep", response_model=SweepOut, responses=ERRORS)

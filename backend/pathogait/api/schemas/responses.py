@@ -29,7 +29,8 @@ class ErrorOut(BaseModel):
 
 
 class HealthOut(BaseModel):
-    status: Literal["ok"] = "ok"
+    status: Literal["ok", "warming"] = Field(
+        description="warming: the workers are building the compiled kernels (first start only); simulations wait")
     version: str
     workers: int = Field(description="simulation worker processes")
     busy: int = Field(description="workers running a simulation")

@@ -6,6 +6,9 @@ import json
 
 from pathogait.analysis.analyse import analyse
 from pathogait.analysis.request import AnalysisRequest
+from pathogait.control.constraints import GaitParameters
+from pathogait.engine.options import SimulationOptions
+from pathogait.engine.walk import simulate
 
 
 def encode(data) -> bytes:
@@ -16,3 +19,9 @@ def encode(data) -> bytes:
 def simulate_json(request: AnalysisRequest, data_dir) -> bytes:
     """The analysis of ``request`` as a response body, encoded in the worker."""
     return encode(analyse(request, data_dir))
+
+
+def warm_up() -> None:
+    """Build the compiled engine's kernels in this process (numba compiles them, about 25 s of CPU, the first
+    time; later it loads them from its on-disk cache in about a second) by simulating one normal step."""
+    simulate(GaitParameters(), options=SimulationOptions(max_steps=1))

@@ -1,0 +1,84 @@
+"""create_app(warm_up=True), as pathogait serve runs it: /api/health says "warming" and simulations wait until
+every worker has built (or loaded) the compiled kernels; a failed warm-up leaves the server serving."""
+
+from __future__ import annotations
+
+import asyncio
+import threading
+import time
+import warnings
+
+import pytest
+
+from pathogait.api.app import create_app
+from pathogait.api.services import worker as jobs
+from pathogait.api.services.pool import WorkerPool
+from pathogait.api.settings import Settings
+
+with warnings.catch_warnings():
+    warnings.simplefilter("ignore")
+    from fastapi.testclient import TestClient
+
+
+class GatedPool:
+    """WorkerPool.run stand-in: warm-ups wait for ``gate`` (or fail if ``fail``), analyses answer at once."""
+
+    def __init__(self, fail: bool = False):
+        self.gate, self.fail, self.calls = threading.Event(), fail, []
+
+    async def run(self, pool, func, *args):
+        self.calls.append(func.__name__)
+        if func is jobs.warm_up:
+            while not self.gate.is_set():
+                await asyncio.sleep(0.01)
+            if self.fail:
+                raise RuntimeError("no compiler")
+            return None
+        return jobs.encode({"status": "fell", "message": "stand-in", "input": args[0].canonical()})
+
+
+@pytest.fixture
+def gated(monkeypatch, tmp_path):
+    def make(fail: bool = False):
+        stand_in = GatedPool(fail)
+        monkeypatch.setattr(WorkerPool, "run", lambda pool, func, *args: stand_in.run(pool, func, *args))
+        app = create_app(Settings(workers=3, frontend_dir=tmp_path), warm_up=True)
+        return stand_in, TestClient(app, raise_server_exceptions=False)
+    return make
+
+
+def _post_in_thread(client, out: list):
+    thread = threading.Thread(target=lambda: out.append(client.post("/api/simulate", json={"max_steps": 2})))
+    thread.start()
+    return thread
+
+
+def test_simulations_wait_for_the_warm_up_of_every_worker(gated):
+    pool, client = gated()
+    with client:
+        assert client.get("/api/health").json()["status"] == "warming"
+        answers: list = []
+        thread = _post_in_thread(client, answers)
+        time.sleep(0.5)
+        assert answers == [] and pool.calls == ["warm_up"]  # the request waits; only one worker builds first
+        pool.gate.set()
+        thread.join(30)
+        assert answers[0].status_code == 200 and answers[0].json()["message"] == "stand-in"
+        assert pool.calls == ["warm_up"] * 3 + ["simulate_json"]
+        assert client.get("/api/health").json()["status"] == "ok"
+
+
+def test_a_failed_warm_up_is_logged_and_the_server_serves(gated, caplog):
+    pool, client = gated(fail=True)
+    pool.gate.set()
+    with client:
+        r = client.post("/api/simulate", json={"max_steps": 2})
+        assert r.status_code == 200 and client.get("/api/health").json()["status"] == "ok"
+    assert "warming up the simulator failed" in caplog.text
+
+
+def test_without_warm_up_nothing_is_built_at_start(monkeypatch, tmp_path):
+    stand_in = GatedPool()
+    monkeypatch.setattr(WorkerPool, "run", lambda pool, func, *args: stand_in.run(pool, func, *args))
+    with TestClient(create_app(Settings(workers=1, frontend_dir=tmp_path))) as client:
+        assert client.get("/api/health").json()["status"] == "ok" and stand_in.calls == []
