@@ -58,9 +58,18 @@ def _copy_sources(dest: Path) -> Path:
     return dest
 
 
-def _venv(path: Path) -> Path:
-    _run([sys.executable, "-m", "venv", "--system-site-packages", path], cwd=path.parent)
-    return path / "bin"
+def _install(tmp_path: Path, *what) -> tuple[Path, Path]:
+    """A fresh venv with pathogait installed by ``pip install <what>``: its bin folder, and an empty folder
+    elsewhere to run it from; checks that the venv imports that pathogait, not the one of the system."""
+    venv = tmp_path / "venv"
+    _run([sys.executable, "-m", "venv", "--system-site-packages", venv], cwd=tmp_path)
+    python = venv / "bin" / "python"
+    _run([python, "-m", "pip", "install", "-q", "--no-deps", "--ignore-installed", *what], cwd=tmp_path)
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    where = _run([python, "-c", "import pathogait; print(pathogait.__file__)"], elsewhere, _clean_env())
+    assert Path(where.strip()).is_relative_to(tmp_path), where
+    return venv / "bin", elsewhere
 
 
 def _free_port() -> int:
@@ -92,14 +101,8 @@ def wheel(tmp_path_factory) -> Path:
 
 @pytest.mark.install
 def test_the_wheel_installed_elsewhere_serves_the_dashboard_and_simulates(wheel, tmp_path):
-    bin_dir = _venv(tmp_path / "venv")
-    _run([bin_dir / "python", "-m", "pip", "install", "-q", "--no-deps", "--ignore-installed", "--no-index", wheel],
-         cwd=tmp_path)
-    elsewhere = tmp_path / "elsewhere"
-    elsewhere.mkdir()
+    bin_dir, elsewhere = _install(tmp_path, "--no-index", wheel)
     env = _clean_env()
-    where = _run([bin_dir / "python", "-c", "import pathogait; print(pathogait.__file__)"], elsewhere, env)
-    assert Path(where.strip()).is_relative_to(tmp_path / "venv"), where
 
     listed = _run([bin_dir / "pathogait", "references"], elsewhere, env)
     assert "fukuchi2018-adults" in listed and "schwartz2008-children" in listed
@@ -138,11 +141,7 @@ def test_the_wheel_installed_elsewhere_serves_the_dashboard_and_simulates(wheel,
 @pytest.mark.install
 def test_an_editable_install_reads_the_checkout_folders(tmp_path):
     src = _copy_sources(tmp_path / "src")
-    bin_dir = _venv(tmp_path / "venv")
-    _run([bin_dir / "python", "-m", "pip", "install", "-q", "--no-deps", "--ignore-installed", "-e", src],
-         cwd=tmp_path)
-    elsewhere = tmp_path / "elsewhere"
-    elsewhere.mkdir()
+    bin_dir, elsewhere = _install(tmp_path, "-e", src)
     env = _clean_env()
     code = "import pathogait.resources as r; print(r.shipped_folder('data')); print(r.shipped_folder('frontend'))"
     data, frontend = _run([bin_dir / "python", "-c", code], elsewhere, env).split()

@@ -61,6 +61,8 @@ def test_simulations_wait_for_the_warm_up_of_every_worker(gated):
         thread = _post_in_thread(client, answers)
         time.sleep(0.5)
         assert answers == [] and pool.calls == ["warm_up"]  # the request waits; only one worker builds first
+        invalid = client.post("/api/sweep", json={"preset": "normal", "severities": [200]})
+        assert invalid.status_code == 422 and answers == []  # an input error does not wait
         pool.gate.set()
         thread.join(30)
         assert answers[0].status_code == 200 and answers[0].json()["message"] == "stand-in"

@@ -33,7 +33,7 @@ def create_app(settings: Settings | None = None, warm_up: bool = False) -> FastA
     """A new application; its worker pool starts and stops with the application's lifespan.
 
     warm_up: build the compiled kernels in every worker as soon as the pool starts (pathogait serve does);
-    until they are built, /api/health says "warming" and simulations wait (:func:`pathogait.api.deps.warmed`).
+    until they are built, /api/health says "warming" and simulations wait (:func:`pathogait.api.deps.until_warm`).
     """
     settings = settings or Settings()
 

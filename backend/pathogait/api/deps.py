@@ -35,9 +35,9 @@ def warming(request: Request) -> bool:
     return task is not None and not task.done()
 
 
-async def warmed(request: Request) -> None:
-    """Wait until the warm-up is over (a dependency of the simulation routes: no worker builds the kernels
-    twice, and none is taken from the warm-up)."""
+async def until_warm(request: Request) -> None:
+    """Wait until the warm-up is over (the simulation routes do, once their input is valid: no worker builds
+    the kernels twice, and none is taken from the warm-up)."""
     if warming(request):
         await asyncio.wait([request.app.state.warm_up])
 

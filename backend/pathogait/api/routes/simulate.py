@@ -5,24 +5,24 @@ from __future__ import annotations
 import json
 from typing import Literal
 
-from fastapi import APIRouter, Depends, Query, Response
+from fastapi import APIRouter, Query, Request, Response
 from starlette.concurrency import run_in_threadpool
 
-from pathogait.api.deps import CacheDep, LeanCacheDep, PoolDep, SettingsDep, warmed
+from pathogait.api.deps import CacheDep, LeanCacheDep, PoolDep, SettingsDep, until_warm
 from pathogait.api.export import cycle_csv
 from pathogait.api.lean import lean_body
 from pathogait.api.schemas.requests import SimulateIn
 from pathogait.api.schemas.responses import ErrorOut, SimulateOut
 from pathogait.api.services import dispatch as runs
 
-router = APIRouter(tags=["simulation"], dependencies=[Depends(warmed)])
+router = APIRouter(tags=["simulation"])
 CACHE_HEADER = "X-Pathogait-Cache"
 ERRORS = {422: {"model": ErrorOut}, 503: {"model": ErrorOut, "description": "overloaded (see Retry-After)"}}
 
 
 @router.post("/simulate", response_model=SimulateOut, responses={
     **ERRORS, 200: {"content": {"text/csv": {}}, "description": "the analysis (JSON), or its gait cycle (CSV)"}})
-async def simulate(pool: PoolDep, cache: CacheDep, lean_cache: LeanCacheDep, settings: SettingsDep,
+async def simulate(http: Request, pool: PoolDep, cache: CacheDep, lean_cache: LeanCacheDep, settings: SettingsDep,
                    body: SimulateIn | None = None,
                    format: Literal["json", "csv"] = Query("json", description="json: the analysis; csv: its cycle"),
                    detail: Literal["lean", "full"] = Query(
@@ -31,6 +31,7 @@ async def simulate(pool: PoolDep, cache: CacheDep, lean_cache: LeanCacheDep, set
     """Simulate a gait (normal if the body is empty), normalise, compare; a fall is a 200 with status fell."""
     request = (body or SimulateIn()).to_core()
     key = runs.cache_key("simulate", request.canonical())
+    await until_warm(http)
     (full, cacheable), hit = await cache.get_or_compute(
         key, lambda: runs.analysis(pool, request, settings.data_dir), keep=lambda value: value[1])
     headers = {CACHE_HEADER: "hit" if hit else "miss"}
