@@ -4,9 +4,10 @@ checkout's folders; /docs needs nothing from outside.
 
 The two ``install`` tests build and install the package (about a minute) and the first simulation of the
 fresh install builds the compiled kernels (about 25 s of CPU): they are the suite's slowest
-(``-m "not install"`` leaves them out). The virtual environments use ``--system-site-packages`` so that numpy,
-scipy and numba are not downloaded again; pathogait itself comes from the wheel (``--ignore-installed``), and
-each test checks that the package imported is the installed one.
+(``-m "not install"`` leaves them out). The virtual environments see this interpreter's site-packages, as
+with ``--system-site-packages``, so that numpy, scipy and numba are not downloaded again; pathogait itself
+comes from the wheel or the copy (``--ignore-installed``), and each test checks that the package imported is
+the installed one.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import json
 import os
 import re
 import shutil
+import site
 import socket
 import subprocess
 import sys
@@ -49,6 +51,7 @@ def _clean_env(**extra) -> dict:
 
 def _copy_sources(dest: Path) -> Path:
     ignore = shutil.ignore_patterns("__pycache__", "*.pyc", "*.nbi", "*.nbc", "*.egg-info", "build")
+    dest.mkdir(parents=True)
     for name in SOURCES:
         src = REPO / name
         if src.is_dir():
@@ -60,10 +63,17 @@ def _copy_sources(dest: Path) -> Path:
 
 def _install(tmp_path: Path, *what) -> tuple[Path, Path]:
     """A fresh venv with pathogait installed by ``pip install <what>``: its bin folder, and an empty folder
-    elsewhere to run it from; checks that the venv imports that pathogait, not the one of the system."""
+    elsewhere to run it from; checks that the venv imports that pathogait, not the one of the system.
+
+    The venv sees this interpreter's site-packages (numpy, scipy, numba, ...) through a path file, like
+    ``--system-site-packages`` but without running that folder's own path files: a contributor's editable
+    install of pathogait there would come first on sys.path and hide the one under test.
+    """
     venv = tmp_path / "venv"
-    _run([sys.executable, "-m", "venv", "--system-site-packages", venv], cwd=tmp_path)
+    _run([sys.executable, "-m", "venv", venv], cwd=tmp_path)
     python = venv / "bin" / "python"
+    (site_dir,) = (venv / "lib").glob("python3*/site-packages")
+    (site_dir / "system-site-packages.pth").write_text("\n".join(site.getsitepackages()) + "\n")
     _run([python, "-m", "pip", "install", "-q", "--no-deps", "--ignore-installed", *what], cwd=tmp_path)
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
@@ -124,9 +134,9 @@ def test_the_wheel_installed_elsewhere_serves_the_dashboard_and_simulates(wheel,
             except OSError:
                 time.sleep(0.3)
         assert json.loads(body)["status"] in ("warming", "ok")
-        status, page = _get(url + "/")
-        assert status == 200 and b'id="plot-angle-knee"' in page and b"not installed" not in page
-        assert _get(url + "/vendor/plotly-4.1.2.min.js")[0] == 200
+        assert _get(url + "/") == (200, (REPO / "frontend" / "index.html").read_bytes())
+        for asset in ("js/main.js", "css/base.css", "vendor/plotly-4.1.2.min.js"):
+            assert _get(f"{url}/{asset}")[1] == (REPO / "frontend" / asset).read_bytes(), asset
         assert f"/vendor/{SWAGGER_UI}-bundle.js".encode() in _get(url + "/docs")[1]
         out = _post(url + "/api/simulate?detail=full", {"max_steps": 3}, timeout=COMMAND_TIMEOUT_S)
         assert out["status"] == "walking-not-converged" and len(out["cycle"]["percent"]) == 101

@@ -26,9 +26,10 @@ class GatedPool:
     def __init__(self, fail: bool = False):
         self.gate, self.fail, self.calls = threading.Event(), fail, []
 
-    async def run(self, pool, func, *args):
+    async def run(self, pool, func, *args, timeout_s=None):
         self.calls.append(func.__name__)
         if func is jobs.warm_up:
+            assert timeout_s > pool.timeout_s
             while not self.gate.is_set():
                 await asyncio.sleep(0.01)
             if self.fail:
@@ -41,7 +42,7 @@ class GatedPool:
 def gated(monkeypatch, tmp_path):
     def make(fail: bool = False):
         stand_in = GatedPool(fail)
-        monkeypatch.setattr(WorkerPool, "run", lambda pool, func, *args: stand_in.run(pool, func, *args))
+        monkeypatch.setattr(WorkerPool, "run", lambda pool, func, *args, **kw: stand_in.run(pool, func, *args, **kw))
         app = create_app(Settings(workers=3, frontend_dir=tmp_path), warm_up=True)
         return stand_in, TestClient(app, raise_server_exceptions=False)
     return make
@@ -81,6 +82,6 @@ def test_a_failed_warm_up_is_logged_and_the_server_serves(gated, caplog):
 
 def test_without_warm_up_nothing_is_built_at_start(monkeypatch, tmp_path):
     stand_in = GatedPool()
-    monkeypatch.setattr(WorkerPool, "run", lambda pool, func, *args: stand_in.run(pool, func, *args))
+    monkeypatch.setattr(WorkerPool, "run", lambda pool, func, *args, **kw: stand_in.run(pool, func, *args, **kw))
     with TestClient(create_app(Settings(workers=1, frontend_dir=tmp_path))) as client:
         assert client.get("/api/health").json()["status"] == "ok" and stand_in.calls == []

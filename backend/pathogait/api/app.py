@@ -23,6 +23,9 @@ from pathogait.api.services.pool import WorkerPool
 from pathogait.api.settings import Settings
 
 LOG = logging.getLogger("pathogait.api")
+#: Limit of the warm-up in one worker (s): building the kernels is not a simulation, and takes minutes on a
+#: loaded machine (PATHOGAIT_SIM_TIMEOUT_S would kill it and leave every request to build them again).
+WARM_UP_TIMEOUT_S = 3600.0
 #: Bodies at least this large are gzipped for clients that accept it (a simulation's, Plotly.js, ...).
 GZIP_MIN_BYTES = 1024
 DESCRIPTION = ("Pathological gait from a five-link biped walking simulator (Ephanov & Hurmuzlu 2001): simulate a "
@@ -73,8 +76,8 @@ async def _warm_up(pool: WorkerPool) -> None:
     A failure is logged and left to the requests (each worker then builds the kernels on its first call)."""
     started = time.perf_counter()
     try:
-        await pool.run(jobs.warm_up)
-        await asyncio.gather(*(pool.run(jobs.warm_up) for _ in range(pool.size - 1)))
+        await pool.run(jobs.warm_up, timeout_s=WARM_UP_TIMEOUT_S)
+        await asyncio.gather(*(pool.run(jobs.warm_up, timeout_s=WARM_UP_TIMEOUT_S) for _ in range(pool.size - 1)))
     except Exception:
         LOG.exception("warming up the simulator failed; simulations will build the kernels themselves")
     else:

@@ -124,11 +124,12 @@ class WorkerPool:
         finally:
             self.admitted -= 1
 
-    async def run(self, func: Callable, *args) -> Any:
-        """``func(*args)`` in a worker (``func`` must be importable by name), within ``timeout_s``."""
+    async def run(self, func: Callable, *args, timeout_s: float | None = None) -> Any:
+        """``func(*args)`` in a worker (``func`` must be importable by name), within ``timeout_s`` (by default
+        the pool's)."""
         worker = await self._idle.get()
         try:
-            kind, payload = await self._call(worker, func, args)
+            kind, payload = await self._call(worker, func, args, timeout_s or self.timeout_s)
         except BaseException:
             self._workers.discard(worker)
             await asyncio.get_running_loop().run_in_executor(None, worker.stop)
@@ -143,7 +144,7 @@ class WorkerPool:
             raise WorkerError(payload)
         return payload
 
-    async def _call(self, worker: _Worker, func: Callable, args: tuple) -> tuple[str, Any]:
+    async def _call(self, worker: _Worker, func: Callable, args: tuple, timeout_s: float) -> tuple[str, Any]:
         loop = asyncio.get_running_loop()
         try:
             if not worker.ready:
@@ -151,11 +152,11 @@ class WorkerPool:
                 worker.ready = True
             worker.conn.send((func, args))
             reply = loop.run_in_executor(self._readers, worker.conn.recv)
-            return await asyncio.wait_for(reply, self.timeout_s)
+            return await asyncio.wait_for(reply, timeout_s)
         except asyncio.TimeoutError:
             if not worker.ready:
                 raise WorkerDied(f"the worker did not start within {STARTUP_TIMEOUT_S:g} s") from None
-            raise CallTimeout(f"the call ran past the {self.timeout_s:g} s limit") from None
+            raise CallTimeout(f"the call ran past the {timeout_s:g} s limit") from None
         except (EOFError, OSError):
             await loop.run_in_executor(None, worker.process.join, 1.0)
             raise WorkerDied(f"the worker process exited (exit code {worker.process.exitcode})") from None
