@@ -20,7 +20,7 @@ trap cleanup EXIT
 echo "== run $name on $url"
 docker run -d --network host --name "$name" -e PATHOGAIT_HOST=127.0.0.1 -e PATHOGAIT_PORT="$port" \
   --entrypoint pathogait "$tag" serve >/dev/null
-echo "== user: $(docker exec "$name" id -un), data: $(docker exec "$name" sh -c 'ls $PATHOGAIT_DATA_DIR/reference | wc -l') files"
+echo "== user: $(docker exec "$name" id -un), data: $(docker exec "$name" python -c 'from pathogait.resources import shipped_folder; print(shipped_folder("data"))')"
 for i in $(seq 90); do
   state=$(docker inspect -f '{{.State.Health.Status}}' "$name" 2>/dev/null || echo none)
   [ "$state" = healthy ] && break
@@ -35,7 +35,7 @@ url = sys.argv[1]
 health = json.load(urllib.request.urlopen(url + "/api/health", timeout=10))
 print("GET /api/health ->", health["status"], health["version"], f"{health['workers']} workers")
 body = json.dumps({"pathology": {"preset": "myelodysplasia", "severity": 50}, "max_steps": 3}).encode()
-request = urllib.request.Request(url + "/api/simulate", body, {"Content-Type": "application/json"})
+request = urllib.request.Request(url + "/api/simulate?detail=full", body, {"Content-Type": "application/json"})
 with urllib.request.urlopen(request, timeout=600) as r:
     out, cache = json.load(r), r.headers["X-Pathogait-Cache"]
 print("POST /api/simulate (myelodysplasia 50 %, 3 steps) ->", out["status"], "-", out["message"], f"(cache {cache})")
