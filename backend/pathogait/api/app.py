@@ -17,8 +17,8 @@ from pathogait.api.body_limit import BodyLimit
 from pathogait.api.docs import add_docs
 from pathogait.api.frontend import mount_frontend
 from pathogait.api.routes import api_router
-from pathogait.api.services.cache import ResultCache
 from pathogait.api.services import worker as jobs
+from pathogait.api.services.cache import ResultCache
 from pathogait.api.services.pool import WorkerPool
 from pathogait.api.settings import Settings
 
