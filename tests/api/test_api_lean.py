@@ -16,9 +16,17 @@ WIRE_LIMIT_BYTES = 40_000
 
 
 @pytest.fixture(scope="module")
-def answers(client):
-    lean = client.post("/api/simulate", json=NORMAL, headers={"Accept-Encoding": "gzip"})
-    full = client.post("/api/simulate", params={"detail": "full"}, json=NORMAL, headers={"Accept-Encoding": "gzip"})
+def own_client(make_client):
+    """An application of its own: the session's client must not hold the normal gait in its cache."""
+    with make_client(cache_size=8) as c:
+        yield c
+
+
+@pytest.fixture(scope="module")
+def answers(own_client):
+    gzip = {"Accept-Encoding": "gzip"}
+    lean = own_client.post("/api/simulate", json=NORMAL, headers=gzip)
+    full = own_client.post("/api/simulate", params={"detail": "full"}, json=NORMAL, headers=gzip)
     assert lean.status_code == full.status_code == 200
     return lean, full
 
@@ -62,10 +70,10 @@ def test_answers_are_gzipped_and_a_normal_gait_is_small_on_the_wire(answers):
     assert full.num_bytes_downloaded < len(full.content)
 
 
-def test_lean_and_full_bodies_are_each_byte_identical_for_identical_requests(client, answers):
+def test_lean_and_full_bodies_are_each_byte_identical_for_identical_requests(own_client, answers):
     lean, full = answers
-    again = client.post("/api/simulate", json={"max_steps": 40})
-    again_full = client.post("/api/simulate?detail=full", json={"pathology": {"preset": "normal"}})
+    again = own_client.post("/api/simulate", json={"max_steps": 40})
+    again_full = own_client.post("/api/simulate?detail=full", json={"pathology": {"preset": "normal"}})
     assert again.headers["x-pathogait-cache"] == again_full.headers["x-pathogait-cache"] == "hit"
     assert again.content == lean.content and again_full.content == full.content
     assert json.loads(again_full.content)["reference_curves"]
@@ -79,3 +87,19 @@ def test_a_small_answer_is_not_compressed(client):
 def test_detail_accepts_only_lean_or_full(client):
     r = client.post("/api/simulate?detail=everything", json=NORMAL)
     assert r.status_code == 422 and r.json()["errors"][0]["field"] == "detail"
+
+
+def test_a_lean_body_always_belongs_to_the_full_body_it_answers(make_client, monkeypatch):
+    """The same request answered twice differently (the result cache kept nothing): each lean body is its own."""
+    with make_client(cache_size=8) as c:
+        monkeypatch.setattr(c.app.state.cache, "size", 0)
+        bodies = iter([{"status": "fell", "message": "first", "x": 0.1234567891},
+                       {"status": "fell", "message": "second", "x": 2.0}])
+
+        async def fake_run(func, request, data_dir):
+            return json.dumps({**next(bodies), "input": request.canonical()}).encode()
+
+        monkeypatch.setattr(c.app.state.pool, "run", fake_run)
+        first, second = (c.post("/api/simulate", json={"max_steps": 2}).json() for _ in range(2))
+        assert (first["message"], first["x"]) == ("first", 0.123457)
+        assert (second["message"], second["x"]) == ("second", 2.0)

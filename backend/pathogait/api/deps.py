@@ -25,7 +25,7 @@ def get_cache(request: Request) -> ResultCache:
 
 
 def get_lean_cache(request: Request) -> ResultCache:
-    """The lean bodies (pathogait.api.lean) of the cached results, under the same keys."""
+    """The lean bodies (pathogait.api.lean) of full bodies, keyed by the full body's fingerprint."""
     return request.app.state.lean_cache
 
 

@@ -9,6 +9,7 @@ far below what a plot resolves (about 1/1000 of its axis) and what the page prin
 
 from __future__ import annotations
 
+import hashlib
 import json
 
 from pathogait.api.services.worker import encode
@@ -26,6 +27,12 @@ def _shortened(value):
     if isinstance(value, dict):
         return {k: _shortened(v) for k, v in value.items()}
     return value
+
+
+def fingerprint(full: bytes) -> str:
+    """The key of a full body's lean body in the lean cache (its BLAKE2b digest): a lean body can then never
+    outlive, or belong to another than, the full body it was made from."""
+    return hashlib.blake2b(full, digest_size=16).hexdigest()
 
 
 def lean_body(full: bytes) -> bytes:

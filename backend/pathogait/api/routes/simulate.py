@@ -10,7 +10,7 @@ from starlette.concurrency import run_in_threadpool
 
 from pathogait.api.deps import CacheDep, LeanCacheDep, PoolDep, SettingsDep, until_warm
 from pathogait.api.export import cycle_csv
-from pathogait.api.lean import lean_body
+from pathogait.api.lean import fingerprint, lean_body
 from pathogait.api.schemas.requests import SimulateIn
 from pathogait.api.schemas.responses import ErrorOut, SimulateOut
 from pathogait.api.services import dispatch as runs
@@ -41,6 +41,6 @@ async def simulate(http: Request, pool: PoolDep, cache: CacheDep, lean_cache: Le
         return Response(cycle_csv(out), media_type="text/csv", headers=headers)
     if detail == "full":
         return Response(full, media_type="application/json", headers=headers)
-    lean, _ = await lean_cache.get_or_compute(key, lambda: run_in_threadpool(lean_body, full),
+    lean, _ = await lean_cache.get_or_compute(fingerprint(full), lambda: run_in_threadpool(lean_body, full),
                                               keep=lambda _: cacheable)
     return Response(lean, media_type="application/json", headers=headers)
