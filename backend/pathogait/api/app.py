@@ -26,8 +26,11 @@ LOG = logging.getLogger("pathogait.api")
 #: Limit of the warm-up in one worker (s): building the kernels is not a simulation, and takes minutes on a
 #: loaded machine (PATHOGAIT_SIM_TIMEOUT_S would kill it and leave every request to build them again).
 WARM_UP_TIMEOUT_S = 3600.0
-#: Bodies at least this large are gzipped for clients that accept it (a simulation's, Plotly.js, ...).
+#: Bodies at least this large are gzipped for clients that accept it (a simulation's, Plotly.js, ...), at the
+#: fastest level: a lean normal-gait answer 13 kB instead of 11 kB at level 6, in a quarter of the CPU time
+#: (0.2 against 0.9 ms; Plotly.js 125 against 248 ms), and every response is compressed again when it is sent.
 GZIP_MIN_BYTES = 1024
+GZIP_LEVEL = 1
 DESCRIPTION = ("Pathological gait from a five-link biped walking simulator (Ephanov & Hurmuzlu 2001): simulate a "
                "gait with muscle weakness, normalise it to the gait cycle, compare it with human reference data.")
 
@@ -63,7 +66,7 @@ def create_app(settings: Settings | None = None, warm_up: bool = False) -> FastA
     app.include_router(api_router)
     add_docs(app)
     app.add_middleware(BodyLimit, max_bytes=settings.max_body_bytes)
-    app.add_middleware(GZipMiddleware, minimum_size=GZIP_MIN_BYTES, compresslevel=6)
+    app.add_middleware(GZipMiddleware, minimum_size=GZIP_MIN_BYTES, compresslevel=GZIP_LEVEL)
     if settings.cors_origins:
         app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins, allow_methods=["GET", "POST"],
                            allow_headers=["Content-Type"], expose_headers=["X-Pathogait-Cache", "Retry-After"])
