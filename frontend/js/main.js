@@ -36,6 +36,7 @@ const page = {
   normals: new Map(), // normalBody JSON → cycle legs of the model's normal gait
   normalResults: new Map(), // normalBody JSON → the normal gait's analysis (About the model, its cycle)
   timings: [], // ms from a request (e.g. slider release) to the plots drawn
+  warming: false, // the server said "warming" at start-up and no result has come yet
 };
 let controls;
 let stick;
@@ -70,7 +71,8 @@ function setBusy(busy) {
   }
   busySince = performance.now();
   const tick = () => {
-    $("busy-text").textContent = `Simulating… ${((performance.now() - busySince) / 1000).toFixed(0)} s`;
+    const what = page.warming ? "Preparing the simulator (first start only)…" : "Simulating…";
+    $("busy-text").textContent = `${what} ${((performance.now() - busySince) / 1000).toFixed(0)} s`;
   };
   tick();
   busyTimer = setInterval(tick, 500);
@@ -104,6 +106,7 @@ async function show(result, state, info) {
   page.result = result;
   page.shown = { key: simulationKey(state), label: traceLabels(state, page.presets).pathological };
   markOutdated(null);
+  page.warming = false;
   rememberNormal(state, result);
   const normal = result.cycle ? null : normalOf(state);
   const refs = result.reference_curves ? null : await refsOf(state);
@@ -272,7 +275,8 @@ function bindButtons() {
     resizing = setTimeout(() => page.result && redraw(), 250);
   });
   $("about").addEventListener("toggle", refreshAbout);
-  $("download-json").addEventListener("click", () => page.result && downloadJSON(page.state, page.result));
+  $("download-json").addEventListener("click",
+    () => page.result && downloadJSON(page.state).catch((e) => renderError($("status"), e)));
   $("download-csv").addEventListener("click", () => downloadCSV(page.state).catch((e) => renderError($("status"), e)));
   $("copy-link").addEventListener("click", async () => {
     try {
@@ -356,6 +360,7 @@ async function boot() {
   sweep.setInputs(page.state.sweep, maxSeverity(page.state));
   sweep.ran = page.state.sweep.run;
   sweep.concurrency = Math.max(1, Math.min(4, health.workers || 2));
+  page.warming = health.status === "warming"; // the server builds its compiled kernels: the first answer waits
   await sweep.draw();
   sweep.bindClicks();
   atlas = new AtlasView({

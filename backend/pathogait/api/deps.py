@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import asyncio
 from typing import Annotated
 
 from fastapi import Depends, Request
@@ -23,6 +24,25 @@ def get_cache(request: Request) -> ResultCache:
     return request.app.state.cache
 
 
+def get_lean_cache(request: Request) -> ResultCache:
+    """The lean bodies (pathogait.api.lean) of full bodies, keyed by the full body's fingerprint."""
+    return request.app.state.lean_cache
+
+
+def warming(request: Request) -> bool:
+    """Whether the workers are still building the compiled kernels (``create_app(warm_up=True)``)."""
+    task = request.app.state.warm_up
+    return task is not None and not task.done()
+
+
+async def until_warm(request: Request) -> None:
+    """Wait until the warm-up is over (the simulation routes do, once their input is valid: no worker builds
+    the kernels twice, and none is taken from the warm-up)."""
+    if warming(request):
+        await asyncio.wait([request.app.state.warm_up])
+
+
 SettingsDep = Annotated[Settings, Depends(get_settings)]
 PoolDep = Annotated[WorkerPool, Depends(get_pool)]
 CacheDep = Annotated[ResultCache, Depends(get_cache)]
+LeanCacheDep = Annotated[ResultCache, Depends(get_lean_cache)]

@@ -6,13 +6,13 @@ from functools import cache
 from typing import Literal
 
 import numpy as np
-from fastapi import APIRouter, Query
+from fastapi import APIRouter, Query, Request
 from starlette.concurrency import run_in_threadpool
 
 from pathogait import __version__
 from pathogait.analysis.request import AnalysisRequest
 from pathogait.analysis.sweep import TOLERANCE_PCT
-from pathogait.api.deps import CacheDep, PoolDep, SettingsDep
+from pathogait.api.deps import CacheDep, PoolDep, SettingsDep, warming
 from pathogait.api.errors import FieldHTTPException
 from pathogait.api.schemas.requests import GaitIn, ModifierIn, PathologyIn, SimulateIn, SweepIn
 from pathogait.api.schemas.responses import (ErrorOut, HealthOut, MetaOut, PresetOut, ReferenceOut,
@@ -96,11 +96,12 @@ _META = _meta()
 
 
 @router.get("/health", response_model=HealthOut)
-def health(pool: PoolDep, cache: CacheDep) -> dict:
-    """Server status and version, worker pool and cache counters."""
-    return {"status": "ok", "version": __version__, "workers": pool.size, "busy": pool.busy,
-            "admitted": pool.admitted, "capacity": pool.size + pool.queue_size, "workers_replaced": pool.replaced,
-            "cache_entries": len(cache), "cache_hits": cache.hits, "cache_misses": cache.misses}
+def health(request: Request, pool: PoolDep, cache: CacheDep) -> dict:
+    """Server status ("warming" while the workers build the compiled kernels), version, pool and cache counters."""
+    return {"status": "warming" if warming(request) else "ok", "version": __version__, "workers": pool.size,
+            "busy": pool.busy, "admitted": pool.admitted, "capacity": pool.size + pool.queue_size,
+            "workers_replaced": pool.replaced, "cache_entries": len(cache), "cache_hits": cache.hits,
+            "cache_misses": cache.misses}
 
 
 @router.get("/meta", response_model=MetaOut)

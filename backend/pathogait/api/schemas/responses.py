@@ -3,7 +3,7 @@ core produced them; the tests validate them against these models)."""
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
@@ -84,7 +84,8 @@ class AtlasOut(BaseModel):
 
 
 class HealthOut(BaseModel):
-    status: Literal["ok"] = "ok"
+    status: Literal["ok", "warming"] = Field(
+        description="warming: the workers are building the compiled kernels (first start only); simulations wait")
     version: str
     workers: int = Field(description="simulation worker processes")
     busy: int = Field(description="workers running a simulation")
@@ -477,7 +478,7 @@ class SimulateOut(_Out):
     effort: dict[str, dict[str, JointEffortOut]] | None = Field(description="leg → joint → window → effort")
     comparison: ComparisonOut | None = Field(description="against the reference and the model's normal gait")
     stick_figure: StickFigureOut | None
-    reference_curves: ReferenceCurvesOut | None
+    reference_curves: ReferenceCurvesOut | None = Field(None, description="the human reference's curves; absent from the lean answer (?detail=full, or GET /api/references/{id})")
     contact: ContactOut | None = Field(None, description="what the ground did (null: nothing simulated)")
     ground_reaction: GroundReactionOut | None = Field(None, description="the stance foot's reaction over the walk")
     timeline: TimelineOut | None = Field(None, description="a walk that failed, on a time axis up to the failure")
