@@ -77,3 +77,31 @@ def test_no_citation_points_outside_the_repository():
     repo = PACKAGE.parents[1]
     for path in list(PACKAGE.rglob("*.py")) + list((repo / "scripts").glob("*.py")) + list((repo / "frontend" / "js").glob("*.js")):
         assert "DESIGN.md" not in path.read_text(), f"{path.relative_to(repo)} cites DESIGN.md (use docs/design.md)"
+
+
+def _readme_tree() -> dict[str, set[str]]:
+    """README's tree of backend/pathogait: folder ('' for the package itself) → the module files it names. A
+    line indented under a folder continues it; a deeper ``name/`` is its subfolder."""
+    text = (PACKAGE.parents[1] / "README.md").read_text()
+    block = text[text.index("```\nbackend/pathogait/\n") + 4:]
+    block = block[:block.index("```")]
+    tree: dict[str, set[str]] = {}
+    top = ""
+    for line in block.splitlines()[1:]:
+        if not line.startswith("  "):
+            break  # the package's tree ends where the top-level folders begin
+        words, deep = line.split(), line.startswith("   ")
+        if words[0].endswith("/"):
+            name = words.pop(0).rstrip("/")
+            folder = f"{top}/{name}" if deep else name
+            top = top if deep else name
+        else:
+            folder = top if deep else ""
+        tree.setdefault(folder, set()).update(w for w in words if w.endswith(".py"))
+    return tree
+
+
+def test_the_readme_tree_matches_the_folders():
+    listed = {f"{folder}/{name}".lstrip("/") for folder, names in _readme_tree().items() for name in names}
+    actual = {str(p.relative_to(PACKAGE)) for p in PACKAGE.rglob("*.py") if p.name != "__init__.py"}
+    assert listed == actual, f"not in README: {sorted(actual - listed)}; not on disk: {sorted(listed - actual)}"
