@@ -8,7 +8,9 @@ import signal
 import socket
 import subprocess
 import sys
+import threading
 import time
+from collections import deque
 
 import httpx
 
@@ -21,7 +23,10 @@ def _free_port() -> int:
 
 @contextlib.contextmanager
 def live_server(frontend_dir, workers: int = 1, **env: str):
-    """Yield ``(url, banner)`` of a server with ``PATHOGAIT_*`` settings ``env``; stopped with Ctrl-C after."""
+    """Yield ``(url, banner)`` of a server with ``PATHOGAIT_*`` settings ``env``; stopped with Ctrl-C after.
+
+    The server's output is read all along (its last lines kept in ``log``): a pipe nobody reads fills up after
+    some 64 kB of access log, and the server then blocks in its logger with every request in flight."""
     port = _free_port()
     env = {**os.environ, "PATHOGAIT_FRONTEND_DIR": str(frontend_dir), **env}
     process = subprocess.Popen([sys.executable, "-m", "pathogait.cli", "serve", "--host", "127.0.0.1", "--port",
@@ -29,6 +34,8 @@ def live_server(frontend_dir, workers: int = 1, **env: str):
                                stderr=subprocess.STDOUT, text=True, env=env)
     try:
         banner = process.stdout.readline()
+        log: deque[str] = deque(maxlen=200)
+        threading.Thread(target=lambda: log.extend(process.stdout), daemon=True).start()
         url = f"http://127.0.0.1:{port}"
         for _ in range(300):
             try:

@@ -11,6 +11,7 @@ from pathogait.api.export import columns_csv
 from pathogait.api.routes.simulate import ERRORS
 from pathogait.api.schemas.requests import ScoreIn
 from pathogait.api.schemas.responses import ErrorOut, ScoreOut
+from pathogait.api.services.dispatch import requested_norms
 from pathogait.clinical.measured import score_measured, subject_columns
 from pathogait.clinical.norms import load_norms
 from pathogait.errors import PathogaitError
@@ -22,7 +23,7 @@ router = APIRouter(tags=["measured gait"])
 async def score(body: ScoreIn, settings: SettingsDep) -> dict:
     """GVS, sagittal GPS, percentile among the adults and phase deviations of a measured cycle; nothing stored."""
     measured = body.curves.to_core()
-    reference = await run_in_threadpool(load_norms, body.reference, settings.data_dir, body.hip)
+    reference = await requested_norms(body.reference, settings.data_dir, body.hip)
     return await run_in_threadpool(score_measured, measured, reference)
 
 

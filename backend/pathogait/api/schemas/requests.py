@@ -20,6 +20,7 @@ from pathogait.control.constraints import GAIT_RANGES, GaitParameters, StepLengt
 from pathogait.control.sliding_mode import GAIN_RANGES, GAIN_UNITS, LAWS, ControllerGains
 from pathogait.engine.contact import CONTACT_MODELS
 from pathogait.engine.options import STEPS_RANGE
+from pathogait.errors import InputError, PathogaitError
 from pathogait.vocabulary import JOINTS, SIDES
 
 #: The most steps a walk may be asked for (SimulationOptions' range).
@@ -275,8 +276,12 @@ class CurvesIn(_Strict):
     ankle_moment_nm_kg: _Column | None = _measured_column("internal ankle moment, + plantarflexor", "N m/kg", False)
 
     def to_core(self) -> MeasuredCycle:
-        """The validated :class:`~pathogait.clinical.measured.MeasuredCycle` (PathogaitError naming the column)."""
-        return measured_cycle(self.model_dump(exclude_none=True))
+        """The validated :class:`~pathogait.clinical.measured.MeasuredCycle`; a cycle the core rejects is an
+        input error naming ``curves.<column>`` and the row."""
+        try:
+            return measured_cycle(self.model_dump(exclude_none=True))
+        except PathogaitError as exc:
+            raise InputError(exc.field, exc.detail) from exc
 
 
 class ScoreIn(_Strict):
