@@ -146,7 +146,7 @@ def test_the_frame_round_trips_through_csv_and_parquet(small_atlas, tmp_path):
 def test_a_cell_whose_pathology_is_undefined_is_a_status_not_an_exception():
     # the polio cap is relative to the normal gait's knee-extension peak; with σ = 0 that gait fails at once
     request = replace(POLIO, gait=replace(POLIO.gait, knee_bias_rad=0.0), max_steps=2)
-    with pytest.raises(PathogaitError):
-        analyse(request)
+    analysis = analyse(request)
+    assert analysis["pathology"] is None and "not simulated" in analysis["pathology_note"]
     out = evaluate_cell(request)
     assert out["status"] == UNDEFINED and out["cause"] == "knee_extension_peak" and not out["walking"]

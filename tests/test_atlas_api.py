@@ -44,8 +44,9 @@ def test_an_atlas_runs_through_the_simulate_cache(make_client):
         by_cell = {(cell["severity"], cell["speed"]): cell for cell in job["cells"]}
         hits = c.app.state.cache.hits
         for (severity, speed), cell in by_cell.items():
-            one = c.post("/api/simulate", json={"pathology": {"preset": "poliomyelitis", "severity": severity},
-                                                "gait": {"speed": speed}, "max_steps": 3})
+            one = c.post("/api/simulate", params={"detail": "full"},  # the analysis as the atlas read it
+                         json={"pathology": {"preset": "poliomyelitis", "severity": severity},
+                               "gait": {"speed": speed}, "max_steps": 3})
             assert one.headers["x-pathogait-cache"] == "hit"  # the cell opened in the main view is cached
             expected = cell_summary(one.json())
             assert cell["status"] == expected["status"] and cell["sagittal_gps_deg"] == expected["sagittal_gps_deg"]
@@ -60,7 +61,7 @@ def test_an_atlas_runs_through_the_simulate_cache(make_client):
 @pytest.mark.parametrize("change, field", [
     ({"x": {"name": "severity", "lo": 0, "hi": 150, "n": 3}}, "x"),  # beyond the preset's maximum
     ({"y": {"name": "speed", "lo": 0.1, "hi": 1, "n": 3}}, "y"),  # below GAIT_RANGES
-    ({"y": {"name": "k", "lo": 1, "hi": 500, "n": 3}}, "y"),  # beyond GAIN_RANGES
+    ({"y": {"name": "k", "lo": 1, "hi": 1500, "n": 3}}, "y"),  # beyond GAIN_RANGES
     ({"y": {"name": "severity", "lo": 0, "hi": 50, "n": 3}}, "y"),  # the same parameter twice
     ({"y": {"name": "speed", "lo": 1, "hi": 2, "n": 22}}, "y.n"),  # more than 21 values
     ({"y": {"name": "speed", "lo": 2, "hi": 1, "n": 3}}, "y"),

@@ -79,9 +79,12 @@ def test_normal_gait_agrees_tightly_at_tight_tolerances(normal_pair):
 @needs_numba
 @pytest.mark.parametrize("law", ["slotine_li", "computed_torque"])
 def test_sliding_surface_and_full_state_integrations_agree(law):
-    # without muscle limits the compiled engine integrates q̇ = q̇r(q, t) alone; the full state must end the same
+    # without muscle limits the compiled engine integrates q̇ = q̇r(q, t) alone; the full state must end the same,
+    # and with the same explicit method (Dormand–Prince) the surface needs fewer evaluations (the default BDF's
+    # own economy in the stiff full state is pinned in tests/test_compiled_bdf.py)
     gait, params, gains = GaitParameters(), sim.BipedParameters(), ControllerGains(law=law)
-    options = SimulationOptions(compiled_rtol=1e-9, compiled_atol=1e-10, surface_rtol=1e-11, surface_atol=1e-12)
+    options = SimulationOptions(compiled_rtol=1e-9, compiled_atol=1e-10, surface_rtol=1e-11, surface_atol=1e-12,
+                                full_state_method="rk45")
     q0 = sim.initial_configuration(gait, gait.knee_bias_rad, params)
     dq0 = sim.constrained_velocity(q0, gait, gait.knee_bias_rad, params)
     targets = sim.ConstraintTargets.for_step(gait, gait.knee_bias_rad)

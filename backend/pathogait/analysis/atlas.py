@@ -148,6 +148,8 @@ def cell_summary(out: dict) -> dict:
     (completed steps), gvs_normal (GVS per joint against the model's normal gait, deg), sagittal_gps_normal_deg
     and min_normal_force_n (smallest normal ground reaction over the completed steps, N).
     """
+    if out.get("pathology_note"):  # the preset is not defined here (a timeout has no note: it stays a timeout)
+        return undefined_cell(out)
     summary = summarise(out)
     failure = out.get("failure")
     normal = None if out["comparison"] is None else out["comparison"]["model_normal"]
@@ -163,21 +165,19 @@ def cell_summary(out: dict) -> dict:
     }
 
 
-def undefined_cell(request: AnalysisRequest, exc: PathogaitError) -> dict:
-    """The summary of a cell whose analysis is not defined (e.g. a polio cap relative to a normal gait that
-    does not walk there): status ``undefined``, the reason in message and its field in cause."""
+def undefined_cell(out: dict) -> dict:
+    """The summary of a cell whose preset is not defined there (the analysis has no pathology: a polio cap
+    relative to a normal gait that completes no step at these parameters): status ``undefined``, the
+    analysis' pathology_note as message, the missing knee-extension peak as cause."""
     keys = ("sagittal_gps_deg", "effort_abs_impulse_nms", "step_time_s", "failure_step", "gvs_normal",
             "sagittal_gps_normal_deg", "min_normal_force_n")
-    return {"severity_pct": request.severity_pct, "status": UNDEFINED, "message": exc.detail, "walking": False,
-            "cause": exc.field, "steps": 0, **dict.fromkeys(keys)}
+    return {"severity_pct": out["severity_pct"], "status": UNDEFINED, "message": out["pathology_note"],
+            "walking": False, "cause": "knee_extension_peak", "steps": 0, **dict.fromkeys(keys)}
 
 
 def evaluate_cell(request: AnalysisRequest, data_dir=None) -> dict:
-    """Analyse one cell's request and summarise it for the atlas (:func:`undefined_cell` if it cannot be)."""
-    try:
-        return cell_summary(analyse(request, data_dir))
-    except PathogaitError as exc:
-        return undefined_cell(request, exc)
+    """Analyse one cell's request and summarise it for the atlas."""
+    return cell_summary(analyse(request, data_dir))
 
 
 #: The columns of an atlas frame after the two axis columns (units in docs/atlas.md).

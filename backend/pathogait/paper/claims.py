@@ -173,7 +173,10 @@ CLAIMS = (
           "the knee torque falls, but by less than 20 %: the cap also binds in swing, where σ does not act"),
     Claim("hyper_less_hip_torque", "§4.4, Fig. 5a", "reduction of the torque at the hip joint as well in the "
           "middle of the gait cycle", ("poliomyelitis", "poliomyelitis_hyperextension"),
-          _less_hip_torque_mid_cycle),
+          _less_hip_torque_mid_cycle,
+          "the hyperextended leg's tibia passes vertical before the feet are adjacent, so its initial swing runs to "
+          "feet adjacent (~80 %, mid swing empty) and the hip's late-swing torque enters the window; at standard "
+          "swing proportions (initial swing to ~70 %) the ratio is 0.82"),
     Claim("hyper_walks", "§4.4", "the five-link model was capable of stable walking for negative values of σ",
           ("poliomyelitis_hyperextension",), _hyper_walks, "see the failure cause", needs_walking=False),
     Claim("hyper_less_effort", "§4.4", "the model requires significantly less control effort when the stance "

@@ -16,13 +16,12 @@ import time
 import uuid
 from collections import OrderedDict
 
-from pathogait.analysis.atlas import (AXES, Axis, atlas_input, cell_summary, cells, frame, row, undefined_cell,
+from pathogait.analysis.atlas import (AXES, Axis, atlas_input, cell_summary, cells, frame, row,
                                       walkable_boundary)
 from pathogait.analysis.request import AnalysisRequest
 from pathogait.api.services import dispatch as runs
 from pathogait.api.services.cache import ResultCache
 from pathogait.api.services.pool import WorkerPool
-from pathogait.errors import PathogaitError
 
 log = logging.getLogger("pathogait.api")
 
@@ -100,10 +99,7 @@ class AtlasJobs:
 
         async def one(cell) -> None:
             async with slots:
-                try:
-                    summary = cell_summary(await runs.cached_analysis(pool, cache, cell.request, data_dir))
-                except PathogaitError as exc:
-                    summary = undefined_cell(cell.request, exc)
+                summary = cell_summary(await runs.cached_analysis(pool, cache, cell.request, data_dir))
             job.rows.append(row(cell, job.x, job.y, summary))
 
         tasks = [asyncio.ensure_future(one(c)) for c in job.grid]
