@@ -10,7 +10,7 @@ from test_dashboard import SIM_WAIT_MS, open_dashboard, page_state, wait_rendere
 pytestmark = pytest.mark.browser
 
 #: Poliomyelitis, 3 × 2 cells of few steps: walks at 0 and 50 %, fails at 100 % (README), so a boundary.
-QUERY = "preset=poliomyelitis&severity=50&steps=4&at_x=severity:0:100:3&at_y=speed:1.2:1.6:2&at_m=walking"
+QUERY = "preset=poliomyelitis&severity=50&steps=4&at_x=severity:0:119:3&at_y=speed:1.2:1.6:2&at_m=walking"
 
 
 def atlas_traces(page) -> dict:
@@ -27,10 +27,10 @@ def test_an_atlas_runs_draws_its_boundary_and_opens_a_cell(page, server, screens
     page.wait_for_function("document.getElementById('atlas').dataset.state === 'done'", timeout=SIM_WAIT_MS)
     assert "6 of 6 cells" in page.inner_text("#atlas-progress-text") and "atlas=1" in page.url
     t = atlas_traces(page)
-    assert t["measure"]["x"] == [0, 50, 100] and t["measure"]["y"] == [1.2, 1.6]
+    assert t["measure"]["x"] == [0, 59.5, 119] and t["measure"]["y"] == [1.2, 1.6]
     assert [row[0] for row in t["measure"]["z"]] == [1, 1] and [row[2] for row in t["measure"]["z"]] == [0, 0]
     assert "walking" in t["measure"]["text"][0][0] and "steps" in t["measure"]["text"][0][0]
-    assert set(v for v in t["boundary"]["x"] if v is not None) == {75}  # between 50 % and 100 %
+    assert set(v for v in t["boundary"]["x"] if v is not None) == {89.25}  # between 59.5 % and 119 %
     assert t["fails"]["z"][0] == [None, None, 1]
     page.locator("#atlas").screenshot(path=screenshots / "atlas.png")
     page.select_option("#atlas-measure", "sagittal_gps_deg")
@@ -57,9 +57,9 @@ def test_invalid_atlas_inputs_are_flagged_and_not_sent(page, server):
     page.click("#atlas-run")
     assert "different parameters" in page.inner_text("#atlas-error")
     page.select_option("#atlas-y-name", "k")
-    page.fill("#atlas-y-hi", "1000")
+    page.fill("#atlas-y-hi", "1500")
     page.dispatch_event("#atlas-y-hi", "change")
     page.click("#atlas-run")
-    assert "k must lie in [1, 200]" in page.inner_text("#atlas-error")
+    assert "k must lie in [0.1, 1000]" in page.inner_text("#atlas-error")
     assert page.get_attribute("#atlas", "data-state") == "idle"
     assert page.errors == [], page.errors

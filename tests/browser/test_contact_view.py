@@ -74,9 +74,9 @@ def test_a_failed_walk_shows_what_was_simulated_up_to_the_failure(page, server, 
 
 
 def test_a_walk_that_fails_after_a_cycle_shows_that_cycle_or_the_whole_walk(page, server):
-    """Myelodysplasia at 104 % fails at step 6: its last complete cycle first, the walk up to the fall on
-    request."""
-    open_dashboard(page, server, "preset=myelodysplasia&severity=104&steps=10")
+    """Myelodysplasia at 125 % falls at step 4 (under the default assumptions): its last complete cycle first,
+    the walk up to the fall on request."""
+    open_dashboard(page, server, "preset=myelodysplasia&severity=125&steps=10")
     result = page.evaluate("window.pathogait.result")
     assert result["status"] in ("fell", "failed") and result["cycle"] is not None, result["status"]
     assert "pathological" in [t["meta"] for t in traces(page, "plot-angle-knee")]

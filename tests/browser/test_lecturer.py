@@ -350,7 +350,9 @@ def test_downloads_are_above_the_fold_and_the_csv_has_the_human_reference(page, 
     with page.expect_download() as info:
         page.click("#download-csv")
     rows = list(csv.DictReader(io.StringIO(info.value.path().read_text())))
-    ref = page.evaluate("window.pathogait.result.reference_curves")
+    ref = page.evaluate("""async () => (await (await fetch('/api/simulate?detail=full', {method: 'POST',
+        headers: {'Content-Type': 'application/json'}, body: JSON.stringify({max_steps: 10})})).json())
+        .reference_curves""")  # the page's answer is lean; the full one carries the reference curves
     for key, quantity, joint in (("knee_flexion_deg", "angle", "knee"), ("ankle_moment_nm", "moment", "ankle")):
         assert float(rows[30][f"human_mean_{key}"]) == pytest.approx(ref[quantity][joint]["mean"][30])
         assert float(rows[30][f"human_sd_{key}"]) == pytest.approx(ref[quantity][joint]["sd"][30])
