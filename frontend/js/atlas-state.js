@@ -55,19 +55,22 @@ export function withAtlas(search, atlas) {
   return q.toString();
 }
 
-/** The POST /api/atlas body from a POST /api/simulate body (its custom modifiers are not mapped) and the axes. */
+/** The POST /api/atlas body from a POST /api/simulate body (its custom modifiers are not mapped; its model
+ * assumptions are) and the axes. */
 export function atlasBody(simulate, atlas) {
-  const { gait, pathology, reference, hip, max_steps } = simulate;
+  const { gait, pathology, reference, hip, max_steps, model } = simulate;
   return { preset: pathology.preset, severity: pathology.severity, side: pathology.side, gait, reference, hip,
-    max_steps, x: { ...atlas.x }, y: { ...atlas.y } };
+    max_steps, ...(model ? { model } : {}), x: { ...atlas.x }, y: { ...atlas.y } };
 }
 
 /** The page state with one atlas cell's values set (null if an axis is not an input of the main view). */
 export function stateAtCell(state, values) {
-  const next = { ...state, gait: { ...state.gait }, custom: [] };
+  const next = { ...state, gait: { ...state.gait }, model: { ...state.model }, custom: [] };
   for (const [name, value] of Object.entries(values)) {
     if (name === "severity") next.severity = value;
     else if (name in next.gait && name !== "step_length_reading") next.gait[name] = value;
+    else if (name === "lam") next.model.lam = Array(4).fill(value); // an atlas' Λ is λ1 = … = λ4
+    else if (name === "k") next.model.k = value;
     else return null;
   }
   return next;

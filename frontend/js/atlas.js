@@ -273,7 +273,7 @@ export class AtlasView {
       const opened = this.onOpen({ [this.job.x.name]: point.x, [this.job.y.name]: point.y });
       $("atlas-progress-text").textContent = opened ? `Opened ${this.job.x.name} ${fmt(point.x, 3)}, `
         + `${this.job.y.name} ${fmt(point.y, 3)} above.`
-        : "The controller's gains are not inputs of the main view: that cell cannot be opened there.";
+        : "That cell's parameters are not inputs of the main view: it cannot be opened there.";
     });
   }
 }

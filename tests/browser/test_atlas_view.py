@@ -63,3 +63,24 @@ def test_invalid_atlas_inputs_are_flagged_and_not_sent(page, server):
     assert "k must lie in [0.1, 1000]" in page.inner_text("#atlas-error")
     assert page.get_attribute("#atlas", "data-state") == "idle"
     assert page.errors == [], page.errors
+
+
+def test_a_gain_cell_opens_with_its_gain_and_the_atlas_carries_the_model(page, server):
+    open_dashboard(page, server, "preset=poliomyelitis&steps=4&contact=unilateral")
+    out = page.evaluate("""async () => {
+        const { atlasBody, stateAtCell } = await import('/js/atlas-state.js');
+        const { simulateBody } = await import('/js/state.js');
+        const state = window.pathogait.state;
+        const cell = stateAtCell(state, { lam: 25, k: 40 });
+        const body = atlasBody(simulateBody(state), { x: { name: 'lam', lo: 5, hi: 50, n: 3 },
+                                                      y: { name: 'k', lo: 5, hi: 50, n: 3 } });
+        return { model: cell.model, body, unknown: stateAtCell(state, { height: 1 }) };
+    }""")
+    assert out["model"] == {"contact": "unilateral", "lam": [25, 25, 25, 25], "k": 40}
+    assert out["body"]["model"] == {"contact": "unilateral"} and out["unknown"] is None
+    # the server takes that body as it is
+    r = page.request.post(f"{server}/api/atlas", data=out["body"])
+    assert r.status in (200, 202), r.text()
+    job = r.json()
+    page.request.delete(f"{server}/api/atlas/{job['id']}")
+    assert page.errors == [], page.errors
