@@ -3,7 +3,7 @@ core produced them; the tests validate them against these models)."""
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
@@ -29,58 +29,6 @@ class ErrorOut(BaseModel):
     message: str
     errors: list[FieldError] = Field(description="the offending fields (empty if none)")
     id: str | None = Field(description="of a 500: the id under which the server logged the error")
-
-
-class AtlasAxisRangeOut(BaseModel):
-    name: str
-    unit: str
-    description: str
-    lo: float = Field(description="smallest value accepted")
-    hi: float = Field(description="largest value accepted")
-
-
-class AtlasAxisOut(BaseModel):
-    name: str
-    lo: float
-    hi: float
-    n: int
-    unit: str
-    values: list[float]
-
-
-class AtlasCellOut(BaseModel):
-    """One cell (the columns of :data:`pathogait.analysis.atlas.MEASURES`; the two axis values by name)."""
-
-    model_config = ConfigDict(extra="allow")
-    ix: int
-    iy: int
-    status: str = Field(description="simulation status, timeout, or undefined (the analysis is not defined)")
-    walking: bool
-    cause: str | None = Field(description="failure cause (fall-hip, flight, ...), or the undefined field")
-    failure_step: int | None
-    steps: int = Field(description="completed steps")
-    step_time_s: float | None
-    sagittal_gps_deg: float | None = Field(description="sagittal GPS against the human reference (deg)")
-    sagittal_gps_normal_deg: float | None = Field(description="sagittal GPS against the model's normal gait (deg)")
-    min_normal_force_n: float | None = Field(description="smallest normal ground reaction, completed steps (N)")
-    message: str
-
-
-class AtlasOut(BaseModel):
-    id: str
-    state: Literal["running", "done", "cancelled", "timeout", "error"]
-    message: str
-    input: dict[str, Any]
-    x: AtlasAxisOut
-    y: AtlasAxisOut
-    total: int
-    done: int
-    elapsed_s: float
-    since: int
-    cells: list[AtlasCellOut] = Field(description="cells from index since on, in finishing order; also "
-                                                  "gvs_normal_<joint>_deg, effort_<joint>_nms, effort_total_nms")
-    boundary: list[dict[str, float]] | None = Field(description="walkable boundary segments {x0, y0, x1, y1} "
-                                                                "once the job has ended")
 
 
 class HealthOut(BaseModel):
@@ -558,9 +506,11 @@ class MetaOut(BaseModel):
 class ScoreOut(BaseModel):
     """A measured cycle scored like a simulation (same shapes as a simulation's ``comparison``)."""
 
-    reference: dict[str, Any] = Field(description="angles against the reference: GVS, sagittal GPS, phases")
-    reference_moments: dict[str, Any] | None = Field(description="moments (N m/kg) against the reference's")
-    percentile: dict[str, Any] | None = Field(description="sagittal GPS among the reference's adults")
+    reference: ReferenceComparisonOut = Field(description="angles against the reference: GVS, sagittal GPS, "
+                                                          "phases")
+    reference_moments: ReferenceComparisonOut | None = Field(description="moments (N m/kg) against the "
+                                                                          "reference's")
+    percentile: PercentileOut | None = Field(description="sagittal GPS among the reference's adults")
 
 
 class FitEvaluationOut(BaseModel):
@@ -587,3 +537,69 @@ class FitOut(BaseModel):
     tie_deg: float = Field(description="SD of healthy adults' leave-one-out sagittal GPS (deg)")
     complete: bool
     note: str
+
+
+class AtlasAxisRangeOut(BaseModel):
+    name: str
+    unit: str
+    description: str
+    lo: float = Field(description="smallest value accepted")
+    hi: float = Field(description="largest value accepted")
+
+
+class AtlasAxisOut(BaseModel):
+    name: str
+    lo: float
+    hi: float
+    n: int
+    unit: str
+    values: list[float]
+
+
+class AtlasAxisInputOut(_Out):
+    name: str
+    lo: float
+    hi: float
+    n: int
+
+
+class AtlasCellOut(BaseModel):
+    """One cell (the columns of :data:`pathogait.analysis.atlas.MEASURES`; the two axis values by name)."""
+
+    model_config = ConfigDict(extra="allow")
+    ix: int
+    iy: int
+    status: str = Field(description="simulation status, timeout, or undefined (the analysis is not defined)")
+    walking: bool
+    cause: str | None = Field(description="failure cause (fall-hip, flight, ...), or the undefined field")
+    failure_step: int | None
+    steps: int = Field(description="completed steps")
+    step_time_s: float | None
+    sagittal_gps_deg: float | None = Field(description="sagittal GPS against the human reference (deg)")
+    sagittal_gps_normal_deg: float | None = Field(description="sagittal GPS against the model's normal gait (deg)")
+    min_normal_force_n: float | None = Field(description="smallest normal ground reaction, completed steps (N)")
+    message: str
+
+
+class AtlasInputOut(InputOut):
+    """The canonical atlas request (its cache key and resume check): the base request and both axes."""
+
+    x: AtlasAxisInputOut
+    y: AtlasAxisInputOut
+
+
+class AtlasOut(BaseModel):
+    id: str
+    state: Literal["running", "done", "cancelled", "timeout", "error"]
+    message: str
+    input: AtlasInputOut = Field(description="the canonical atlas: the base request and the two axes")
+    x: AtlasAxisOut
+    y: AtlasAxisOut
+    total: int
+    done: int
+    elapsed_s: float
+    since: int
+    cells: list[AtlasCellOut] = Field(description="cells from index since on, in finishing order; also "
+                                                  "gvs_normal_<joint>_deg, effort_<joint>_nms, effort_total_nms")
+    boundary: list[dict[str, float]] | None = Field(description="walkable boundary segments {x0, y0, x1, y1} "
+                                                                "once the job has ended")
