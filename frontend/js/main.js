@@ -37,6 +37,7 @@ const page = {
   normalResults: new Map(), // normalBody JSON → the normal gait's analysis (About the model, its cycle)
   timings: [], // ms from a request (e.g. slider release) to the plots drawn
   warming: false, // the server said "warming" at start-up and no result has come yet
+  booted: false, // every part of the state (controls, sweep, atlas, scenarios) is read from the URL
 };
 let controls;
 let stick;
@@ -386,6 +387,7 @@ async function boot() {
   atlas.bindClicks();
   scenarios.load(location.search);
   syncURL();
+  page.booted = true;
   window.addEventListener("popstate", onPopState);
   watchOverflow(document.querySelectorAll(".card"));
   await renderEmpty(page.state, page.presets, "Simulating…", await refsOf(page.state));

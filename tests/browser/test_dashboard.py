@@ -145,7 +145,7 @@ def test_a_falling_case_shows_the_fall_status(page, server, screenshots):
 def test_url_state_round_trips(page, server):
     query = "preset=poliomyelitis&severity=30&side=left&steps=2"
     page.goto(f"{server}/?{query}")
-    page.wait_for_function("window.pathogait.presets.size > 0 && document.getElementById('preset').value")
+    page.wait_for_function("window.pathogait.booted")
     page.select_option("#reference", "schwartz2008-children-free")
     page.select_option("#phases", "model")
     page.check("#other-leg")
@@ -170,7 +170,7 @@ def test_url_state_round_trips(page, server):
     fresh = page.context.new_page()
     try:
         fresh.goto(url)
-        fresh.wait_for_function("window.pathogait.presets.size > 0 && document.getElementById('preset').value")
+        fresh.wait_for_function("window.pathogait.booted")
         assert page_state(fresh) == state
         assert fresh.input_value("#preset") == "poliomyelitis"
         assert fresh.input_value("#severity") == "30"

@@ -77,7 +77,7 @@ def test_default_page_inputs_are_the_api_defaults_and_ranges(page, server, meta)
 
 def test_custom_modifier_limits_are_the_api_limits(page, server, meta):
     page.goto(f"{server}/?steps=2")
-    page.wait_for_function("window.pathogait.presets.size > 0 && document.getElementById('preset').value")
+    page.wait_for_function("window.pathogait.booted")
     page.click("#advanced summary")
     page.click("#custom-add")
     row = page.locator(".custom-row").first
@@ -103,10 +103,10 @@ def test_custom_modifier_limits_are_the_api_limits(page, server, meta):
 def test_the_url_is_read_within_the_api_ranges(page, server, meta):
     lo, hi = meta["max_steps"]["min"], meta["max_steps"]["max"]
     page.goto(f"{server}/?steps={lo}")
-    page.wait_for_function("window.pathogait.presets.size > 0 && document.getElementById('preset').value")
+    page.wait_for_function("window.pathogait.booted")
     assert page_state(page)["maxSteps"] == lo and attrs(page, "#max-steps")["value"] == str(lo)
     page.goto(f"{server}/?steps={hi + 1}&severity={meta['severity']['max'] + 1}")
-    page.wait_for_function("window.pathogait.presets.size > 0 && document.getElementById('preset').value")
+    page.wait_for_function("window.pathogait.booted")
     state = page_state(page)
     assert state["maxSteps"] == meta["max_steps"]["default"] and state["severity"] == meta["severity"]["default"]
     assert page.errors == [], page.errors
