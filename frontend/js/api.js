@@ -3,10 +3,11 @@
 const BUSY_RETRIES = 3;
 
 export class ApiError extends Error {
-  constructor(status, message, field = null) {
+  constructor(status, message, field = null, id = null) {
     super(message);
     this.status = status;
     this.field = field;
+    this.id = id; // of a 500: the id under which the server logged the error
   }
 }
 
@@ -57,7 +58,7 @@ async function request(path, { method = "GET", body, signal, accept = "applicati
     if (!response.ok) {
       const errorBody = await response.json().catch(() => null);
       const { field, message } = describeError(response.status, errorBody);
-      throw new ApiError(response.status, message, field);
+      throw new ApiError(response.status, message, field, errorBody?.id ?? null);
     }
     return response;
   }

@@ -26,6 +26,10 @@ export function describeStatus(result) {
     const periodic = result.converged ? `steady period-${result.period_steps} gait` : "not yet periodic";
     return { tone: "ok", headline: `Walks — ${periodic}, ${steps} steps simulated`, detail: result.message };
   }
+  if (result.pathology_note) {
+    return { tone: "fail", headline: "Not simulated — this pathology is not defined at these gait parameters",
+      detail: result.pathology_note };
+  }
   if (status === "timeout") {
     return { tone: "fail", headline: "Timed out — the server stopped the simulation at its time limit",
       detail: `${result.message}. Fewer steps (Advanced) make it quicker.` };
@@ -63,5 +67,8 @@ export function renderError(node, error, label = null) {
   const text = error.message || String(error);
   const reason = error.field && text.startsWith(`${error.field}: `) ? text.slice(error.field.length + 2) : text;
   const detail = label ? `${label}: ${reason}` : reason[0].toUpperCase() + reason.slice(1);
-  fill(node, el("p", { class: "headline", id: "status-headline" }, what), el("p", { id: "status-detail" }, detail));
+  const logged = error.id ? el("p", { id: "status-error-id" },
+    `This is a fault of the server, not of the inputs: it logged it as ${error.id} (quote it in a report).`) : null;
+  fill(node, el("p", { class: "headline", id: "status-headline" }, what), el("p", { id: "status-detail" }, detail),
+    logged);
 }
