@@ -40,7 +40,7 @@ export function renderGroundReaction(node, result) {
   };
   if (!g) {
     layout.annotations.push(noteAnnotation("nothing simulated"));
-    return draw(node, [], layout);
+    return draw(node, [], layout, { lazy: true });
   }
   const data = [
     { type: "scatter", mode: "lines", x: g.time_s, y: g.normal_n, name: "normal reaction", meta: "normal-force",
@@ -56,5 +56,5 @@ export function renderGroundReaction(node, result) {
     layout.annotations.push({ xref: "x", yref: "paper", x: end, y: 1, yanchor: "bottom", xanchor: "right",
       showarrow: false, text: `fails at t = ${fmt(end, 2)} s`, name: "failure" });
   }
-  return draw(node, data, layout);
+  return draw(node, data, layout, { lazy: true });
 }

@@ -101,7 +101,7 @@ export function renderCyclePlots(result, state, labels, normalCycle = null, note
     if (note) annotations.push(noteAnnotation(note));
     const layout = cycleLayout(spec.yTitle, { shapes: deco.shapes, annotations });
     for (const d of decorators) d.decorate?.(spec, data, layout, state);
-    return draw($(`plot-${spec.id}`), data, layout);
+    return draw($(`plot-${spec.id}`), data, layout, { lazy: true });
   });
   return Promise.all(jobs);
 }

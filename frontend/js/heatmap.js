@@ -17,7 +17,8 @@ export function deviationMatrix(comparison, unit) {
   }));
 }
 
-export function renderHeatmap(node, comparison, unit) {
+/** Draw the heat map of `comparison` (null: a note); `lazy` as plot-base.draw's. */
+export function renderHeatmap(node, comparison, unit, { lazy = false } = {}) {
   const [, suffix] = UNITS[unit] || UNITS.deg;
   const size = plotFontSize();
   const phases = phaseNames();
@@ -33,7 +34,7 @@ export function renderHeatmap(node, comparison, unit) {
     layout.xaxis.visible = false;
     layout.yaxis.visible = false;
     layout.annotations.push(noteAnnotation("no gait cycle to compare"));
-    return draw(node, [], layout);
+    return draw(node, [], layout, { lazy });
   }
   const z = deviationMatrix(comparison, unit);
   const limit = Math.max(1e-9, ...z.flat().filter((v) => v !== null).map(Math.abs));
@@ -52,5 +53,5 @@ export function renderHeatmap(node, comparison, unit) {
     customdata: meta.joints.map(() => meta.phases.map((p) => p.long_name)),
     hovertemplate: `%{y}, %{customdata}: %{z:+.1f}${suffix} vs human mean<extra></extra>`,
   };
-  return draw(node, [trace], layout);
+  return draw(node, [trace], layout, { lazy });
 }

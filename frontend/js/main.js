@@ -12,7 +12,7 @@ import { downloadCSV, downloadJSON, downloadPNG } from "./downloads.js";
 import { FitView } from "./fit-view.js";
 import { MeasuredGait } from "./measured.js";
 import { MomentRange } from "./moment-range.js";
-import { resizeAll } from "./plot-base.js";
+import { drawnInView, resizeAll } from "./plot-base.js";
 import { LatestRunner } from "./latest.js";
 import { meta, setMeta } from "./meta.js";
 import { ModelOptions, modelSchema } from "./model-options.js";
@@ -35,7 +35,7 @@ const page = {
   presets: new Map(),
   normals: new Map(), // normalBody JSON → cycle legs of the model's normal gait
   normalResults: new Map(), // normalBody JSON → the normal gait's analysis (About the model, its cycle)
-  timings: [], // ms from a request (e.g. slider release) to the plots drawn
+  timings: [], // ms from a request (e.g. slider release) to every plot drawn; visibleMs: those in the window
   warming: false, // the server said "warming" at start-up and no result has come yet
   booted: false, // every part of the state (controls, sweep, atlas, scenarios) is read from the URL
 };
@@ -112,11 +112,14 @@ async function show(result, state, info) {
   const normal = result.cycle ? null : normalOf(state);
   const refs = result.reference_curves ? null : await refsOf(state);
   if (page.result !== result) return;
-  await renderResult(result, state, page.presets, stick, { normalCycle: normal ?? null, refs });
+  const drawn = renderResult(result, state, page.presets, stick, { normalCycle: normal ?? null, refs });
+  await drawnInView();
+  const visibleMs = performance.now() - info.requestedAt;
+  await drawn;
   await drawComparison();
   const now = performance.now();
   const ms = now - info.requestedAt;
-  page.timings.push({ ms, serverMs: receivedAt - info.requestedAt, drawMs: now - receivedAt,
+  page.timings.push({ ms, visibleMs, serverMs: receivedAt - info.requestedAt, drawMs: now - receivedAt,
     preset: state.preset, severity: state.severity, status: result.status });
   document.body.dataset.renders = String(Number(document.body.dataset.renders) + 1);
   document.body.dataset.lastMs = ms.toFixed(0);

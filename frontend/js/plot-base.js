@@ -57,17 +57,78 @@ export function noteAnnotation(text) {
 }
 
 const drawnFigures = new WeakMap(); // plot node → JSON of the figure it shows
+const pending = new Map(); // plot node out of sight → {data, layout, figure, resolves} to draw when seen
+const inView = new WeakMap(); // plot node → whether it intersects the window (as last reported)
+const inViewDraws = new Set(); // the draws started in view, until they are done
+let draining = false;
+
+const seen = new IntersectionObserver((entries) => {
+  for (const entry of entries) {
+    inView.set(entry.target, entry.isIntersecting);
+    if (entry.isIntersecting && pending.has(entry.target)) drawPending(entry.target);
+  }
+});
+
+function react(node, data, layout, figure) {
+  drawnFigures.set(node, figure);
+  return window.Plotly.react(node, data, layout, PLOT_CONFIG);
+}
+
+function drawPending(node) {
+  const { data, layout, figure, resolves } = pending.get(node);
+  pending.delete(node);
+  const drawn = react(node, data, layout, figure);
+  for (const resolve of resolves) resolve(drawn);
+}
+
+/** The plots out of sight, one per task after the next paint, so that the plots in view show first. */
+function drainLater() {
+  if (draining) return;
+  draining = true;
+  const next = () => {
+    const [node] = pending.keys();
+    if (!node) {
+      draining = false;
+      return;
+    }
+    drawPending(node);
+    setTimeout(next, 0);
+  };
+  requestAnimationFrame(() => setTimeout(next, 0));
+}
 
 /**
  * Draw or update a plot in place, only if its figure changed: Plotly.react redraws the whole plot, at about
  * a quarter of a new figure's cost even when nothing changed (benchmarks/bench_page.py; docs/speed.md).
+ * `lazy`: a plot out of the window is drawn when it comes into view or after the plots in view have been
+ * painted, whichever is first (a newer figure for it replaces the one waiting); the promise resolves then.
  */
-export function draw(node, data, layout) {
+export function draw(node, data, layout, { lazy = false } = {}) {
   const figure = JSON.stringify([data, layout]);
-  if (drawnFigures.get(node) === figure && node.classList.contains("js-plotly-plot")) return Promise.resolve(node);
-  drawnFigures.set(node, figure);
-  return window.Plotly.react(node, data, layout, PLOT_CONFIG);
+  const waiting = pending.get(node);
+  if (drawnFigures.get(node) === figure && node.classList.contains("js-plotly-plot")) {
+    pending.delete(node);
+    for (const resolve of waiting?.resolves || []) resolve(node);
+    return Promise.resolve(node);
+  }
+  if (lazy && !inView.has(node)) seen.observe(node); // unknown until the observer reports: drawn now
+  if (!lazy || inView.get(node) !== false) {
+    pending.delete(node);
+    const drawn = react(node, data, layout, figure);
+    for (const resolve of waiting?.resolves || []) resolve(drawn);
+    inViewDraws.add(drawn);
+    const done = () => inViewDraws.delete(drawn);
+    drawn.then(done, done);
+    return drawn;
+  }
+  return new Promise((resolve) => {
+    pending.set(node, { data, layout, figure, resolves: [...(waiting?.resolves || []), resolve] });
+    drainLater();
+  });
 }
+
+/** Resolves when the plots being drawn in view are drawn (the lazy ones out of sight may still wait). */
+export const drawnInView = () => Promise.allSettled([...inViewDraws]);
 
 /** Fit every drawn plot to its container again (after a layout change such as projector mode). */
 export function resizeAll() {

@@ -26,8 +26,9 @@ export function traceLabels(state, presets) {
 }
 
 /**
- * Everything that shows `result`; resolves when the plots are drawn. `normalCycle` (the model's normal
- * gait) and `refs` (reference curves) stand in when the result has none.
+ * Everything that shows `result`; resolves when every plot is drawn (those out of the window after the ones in
+ * it, plot-base.draw's `lazy`). `normalCycle` (the model's normal gait) and `refs` (reference curves) stand in
+ * when the result has none.
  */
 export function renderResult(given, state, presets, stick, { normalCycle = null, refs = null } = {}) {
   const result = given.reference_curves || !refs ? given : { ...given, reference_curves: refs };
@@ -41,7 +42,7 @@ export function renderResult(given, state, presets, stick, { normalCycle = null,
   const drawn = [
     timeline ? renderTimelinePlots(result, state, labels)
       : renderCyclePlots(result, state, labels, result.cycle ? null : normalCycle, note),
-    renderHeatmap($("plot-heatmap"), result.comparison?.reference, state.heatUnit),
+    renderHeatmap($("plot-heatmap"), result.comparison?.reference, state.heatUnit, { lazy: true }),
   ];
   $("grf-card").hidden = !state.showGrf;
   if (state.showGrf) drawn.push(renderGroundReaction($("plot-grf"), result));
@@ -75,6 +76,6 @@ export function renderEmpty(state, presets, note, refs = null) {
   clearSummary(note);
   return Promise.all([
     renderCyclePlots(result, state, labels, null, note),
-    renderHeatmap($("plot-heatmap"), null, state.heatUnit),
+    renderHeatmap($("plot-heatmap"), null, state.heatUnit, { lazy: true }),
   ]);
 }

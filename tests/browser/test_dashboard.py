@@ -110,19 +110,47 @@ def test_changing_preset_and_severity_resimulates(page, server, screenshots, tim
     assert plotted(page) != before
     assert page.errors == [], page.errors
     last = page.evaluate("window.pathogait.timings.at(-1)")
-    timing_log(what="slider release to plots drawn", ms=round(last["ms"]), server_ms=round(last["serverMs"]),
-               draw_ms=round(last["drawMs"]), preset="myelodysplasia", severity=50, status=last["status"],
-               cache="cold")
+    timing_log(what="slider release to plots drawn", ms=round(last["ms"]), visible_ms=round(last["visibleMs"]),
+               server_ms=round(last["serverMs"]), draw_ms=round(last["drawMs"]), preset="myelodysplasia",
+               severity=50, status=last["status"], cache="cold")
     # the superseded 100 % and then 50 % again come from the server's cache: the page's own overhead
     release_slider(page, 100)
     wait_rendered(page, renders + 2)
     release_slider(page, 50)
     wait_rendered(page, renders + 3)
     cached = page.evaluate("window.pathogait.timings.at(-1)")
-    timing_log(what="slider release to plots drawn", ms=round(cached["ms"]), server_ms=round(cached["serverMs"]),
-               draw_ms=round(cached["drawMs"]), preset="myelodysplasia", severity=50, status=cached["status"],
-               cache="warm")
+    timing_log(what="slider release to plots drawn", ms=round(cached["ms"]), visible_ms=round(cached["visibleMs"]),
+               server_ms=round(cached["serverMs"]), draw_ms=round(cached["drawMs"]), preset="myelodysplasia",
+               severity=50, status=cached["status"], cache="warm")
     page.screenshot(path=screenshots / "main-myelodysplasia-50.png", full_page=True)
+
+
+def test_plots_in_view_are_drawn_before_those_out_of_view(page, server):
+    """A new result draws the plots in the window first, then the others, each with that result (timings:
+    visibleMs when those in view are drawn, ms when all are). Scrolled down to the heat map, it goes first."""
+    open_dashboard(page, server, "preset=myelodysplasia&severity=50&steps=10")
+    page.evaluate("""() => { const react = window.Plotly.react; window.drawn = [];
+        window.Plotly.react = (gd, ...rest) => {
+            window.drawn.push({id: gd.id, inView: gd.getBoundingClientRect().top < innerHeight
+                && gd.getBoundingClientRect().bottom > 0});
+            return react(gd, ...rest); }; }""")
+    page.evaluate("document.getElementById('plot-heatmap').scrollIntoView()")
+    page.wait_for_timeout(200)  # the plots' visibility is reported with the next frame
+    before = {pid: page.evaluate("id => JSON.stringify(document.getElementById(id).data)", pid)
+              for pid in ("plot-heatmap", *ANGLE_PLOTS)}
+    renders = int(page.get_attribute("body", "data-renders"))
+    release_slider(page, 60)
+    wait_rendered(page, renders + 1)
+    drawn = page.evaluate("window.drawn")
+    assert {d["id"] for d in drawn} >= {*ANGLE_PLOTS, *MOMENT_PLOTS, "plot-heatmap"}, drawn
+    seen = [d["inView"] for d in drawn]
+    assert seen == sorted(seen, reverse=True), drawn  # every plot in view before any out of it
+    assert drawn[0]["id"] == "plot-heatmap" and not any(d["inView"] for d in drawn if d["id"] in ANGLE_PLOTS)
+    for pid, data in before.items():
+        assert page.evaluate("id => JSON.stringify(document.getElementById(id).data)", pid) != data, pid
+    last = page.evaluate("window.pathogait.timings.at(-1)")
+    assert last["severity"] == 60 and 0 < last["visibleMs"] <= last["ms"], last
+    assert page.errors == [], page.errors
 
 
 def test_a_falling_case_shows_the_fall_status(page, server, screenshots):
