@@ -31,10 +31,10 @@ function vline(x, style) {
  * pathological gait.
  */
 export function phaseDecorations(phases, toeOffs) {
-  const shapes = phases.map((p, i) => ({
-    type: "rect", xref: "x", yref: "paper", x0: p.start_pct, x1: p.end_pct, y0: 0, y1: 1, layer: "below",
-    fillcolor: i % 2 ? "rgba(0, 0, 0, 0.055)" : "rgba(0, 0, 0, 0)", line: { width: 0 },
-  }));
+  // every other phase shaded, as one shape (one per phase costs Plotly more on each redraw)
+  const shaded = phases.filter((_, i) => i % 2).map((p) => `M${p.start_pct},0H${p.end_pct}V1H${p.start_pct}Z`);
+  const shapes = [{ type: "path", xref: "x", yref: "paper", path: shaded.join(""), layer: "below",
+    fillcolor: "rgba(0, 0, 0, 0.055)", line: { width: 0 }, name: "phase-shading" }];
   // A phase too short for its label (IC, ~2 %) is labelled just left of its start, in the margin; every
   // other label sits one row higher, so that neighbours never run together on a narrow plot.
   const annotations = phases.map((p, i) => {
