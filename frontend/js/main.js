@@ -47,6 +47,11 @@ let scenarios; // pinned scenarios, the measured gait and the moment range: deco
 let measured;
 let busySince = 0;
 let busyTimer = null;
+let slowTimer = null; // set from the start of a wait to its end (setBusy(false))
+/** A wait shorter than this (ms) neither spins the spinner nor dims the plots: no flicker on a fast answer,
+ * and no animation competing with the drawing for the CPU (about a third of a redraw's browser CPU time in
+ * headless Chromium, benchmarks/bench_page.py; docs/speed.md). */
+const SLOW_WAIT_MS = 300;
 
 // For tests and the curious: the state, the last result and the measured timings.
 window.pathogait = page;
@@ -61,12 +66,21 @@ function syncURL(push = false) {
   else history.replaceState(null, "", search);
 }
 
+/** The spinner turning and the plots dimmed: from SLOW_WAIT_MS into a wait. */
+function showSlowWait(on) {
+  $("busy").classList.toggle("slow", on);
+  $("plots").classList.toggle("stale", on);
+}
+
 function setBusy(busy) {
   document.body.dataset.busy = String(busy);
   $("busy").classList.toggle("active", busy);
-  $("plots").classList.toggle("stale", busy);
   clearInterval(busyTimer);
+  if (busy) slowTimer ??= setTimeout(() => showSlowWait(true), SLOW_WAIT_MS);
   if (!busy) {
+    clearTimeout(slowTimer);
+    slowTimer = null;
+    showSlowWait(false);
     $("busy-text").textContent = page.result ? "Up to date" : "Idle";
     return;
   }
@@ -104,6 +118,7 @@ const refsOf = (state) => referenceCurves(state.reference, state.hip).catch(() =
 
 async function show(result, state, info) {
   const receivedAt = performance.now();
+  clearTimeout(slowTimer); // the answer is here: the drawing follows at once, without a slow-wait animation
   page.result = result;
   page.shown = { key: simulationKey(state), label: traceLabels(state, page.presets).pathological };
   markOutdated(null);
