@@ -76,7 +76,6 @@ function setBusy(busy) {
   document.body.dataset.busy = String(busy);
   $("busy").classList.toggle("active", busy);
   clearInterval(busyTimer);
-  if (busy) slowTimer ??= setTimeout(() => showSlowWait(true), SLOW_WAIT_MS);
   if (!busy) {
     clearTimeout(slowTimer);
     slowTimer = null;
@@ -84,6 +83,7 @@ function setBusy(busy) {
     $("busy-text").textContent = page.result ? "Up to date" : "Idle";
     return;
   }
+  slowTimer ??= setTimeout(() => showSlowWait(true), SLOW_WAIT_MS);
   busySince = performance.now();
   const tick = () => {
     const what = page.warming ? "Preparing the simulator (first start only)…" : "Simulating…";

@@ -61,6 +61,7 @@ const pending = new Map(); // plot node out of sight → {data, layout, figure, 
 const inView = new WeakMap(); // plot node → whether it intersects the window (as last reported)
 const inViewDraws = new Set(); // the draws started in view, until they are done
 let draining = false;
+const PAINT_WAIT_MS = 100; // the longest wait (ms) for a frame before the plots out of sight are drawn
 
 const seen = new IntersectionObserver((entries) => {
   for (const entry of entries) {
@@ -69,19 +70,26 @@ const seen = new IntersectionObserver((entries) => {
   }
 });
 
-function react(node, data, layout, figure) {
+/** Forget the figure waiting for `node`, if any, resolving its promises with `drawn`. */
+function settle(node, drawn) {
+  for (const resolve of pending.get(node)?.resolves || []) resolve(drawn);
+  pending.delete(node);
+}
+
+function drawNow(node, data, layout, figure) {
   drawnFigures.set(node, figure);
-  return window.Plotly.react(node, data, layout, PLOT_CONFIG);
+  const drawn = window.Plotly.react(node, data, layout, PLOT_CONFIG);
+  settle(node, drawn);
+  return drawn;
 }
 
 function drawPending(node) {
-  const { data, layout, figure, resolves } = pending.get(node);
-  pending.delete(node);
-  const drawn = react(node, data, layout, figure);
-  for (const resolve of resolves) resolve(drawn);
+  const { data, layout, figure } = pending.get(node);
+  drawNow(node, data, layout, figure);
 }
 
-/** The plots out of sight, one per task after the next paint, so that the plots in view show first. */
+/** The plots out of sight, one per task after the next paint (so that the plots in view show first), or
+ * after PAINT_WAIT_MS where no frame comes (a hidden tab). */
 function drainLater() {
   if (draining) return;
   draining = true;
@@ -94,7 +102,13 @@ function drainLater() {
     drawPending(node);
     setTimeout(next, 0);
   };
-  requestAnimationFrame(() => setTimeout(next, 0));
+  let started = false;
+  const start = () => {
+    if (!started) setTimeout(next, 0);
+    started = true;
+  };
+  requestAnimationFrame(start);
+  setTimeout(start, PAINT_WAIT_MS);
 }
 
 /**
@@ -105,24 +119,20 @@ function drainLater() {
  */
 export function draw(node, data, layout, { lazy = false } = {}) {
   const figure = JSON.stringify([data, layout]);
-  const waiting = pending.get(node);
   if (drawnFigures.get(node) === figure && node.classList.contains("js-plotly-plot")) {
-    pending.delete(node);
-    for (const resolve of waiting?.resolves || []) resolve(node);
+    settle(node, node);
     return Promise.resolve(node);
   }
   if (lazy && !inView.has(node)) seen.observe(node); // unknown until the observer reports: drawn now
   if (!lazy || inView.get(node) !== false) {
-    pending.delete(node);
-    const drawn = react(node, data, layout, figure);
-    for (const resolve of waiting?.resolves || []) resolve(drawn);
+    const drawn = drawNow(node, data, layout, figure);
     inViewDraws.add(drawn);
     const done = () => inViewDraws.delete(drawn);
     drawn.then(done, done);
     return drawn;
   }
   return new Promise((resolve) => {
-    pending.set(node, { data, layout, figure, resolves: [...(waiting?.resolves || []), resolve] });
+    pending.set(node, { data, layout, figure, resolves: [...(pending.get(node)?.resolves || []), resolve] });
     drainLater();
   });
 }
