@@ -70,7 +70,7 @@ RELEASE = """v => { const s = document.getElementById('severity'); s.value = Str
   s.dispatchEvent(new Event('input', {bubbles: true})); s.dispatchEvent(new Event('change', {bubbles: true})); }"""
 RENDERED = "n => Number(document.body.dataset.renders) > n && document.body.dataset.busy === 'false'"
 #: Severities (%) of the cold releases: none is asked before, by either page (each has its own server).
-COLD = (41, 43, 47, 53, 57, 59, 61, 63, 67, 69)
+COLD = (41, 43, 47, 53, 57, 59, 61, 63, 67, 69, 71, 73, 77, 79, 81, 83)
 
 
 def children() -> dict[int, list[int]]:
@@ -143,12 +143,17 @@ def median(timings: list[dict], key: str) -> float:
     return statistics.median(t.get(key, t["ms"]) if key == "visibleMs" else t[key] for t in timings)
 
 
+def drawing(timings: list[dict]) -> list[dict]:
+    """The drawing part (ms after the answer) of each release's visibleMs and ms."""
+    return [{k: t.get(k, t["ms"]) - t["serverMs"] for k in ("visibleMs", "ms")} for t in timings]
+
+
 def split(timings: list[dict]) -> str:
-    """Medians: visible plots drawn and all plots drawn, each = server + drawing; the browser's CPU time."""
-    server = median(timings, "serverMs")
-    visible, every = median(timings, "visibleMs"), median(timings, "ms")
-    return f"visible {visible:5.0f} = {server:4.0f} + {visible - server:4.0f}   " \
-           f"all {every:5.0f} = {server:4.0f} + {every - server:4.0f}   browser CPU {median(timings, 'cpuMs'):5.0f}"
+    """Medians: visible plots drawn and all plots drawn, server, drawing (per release); the browser's CPU."""
+    med = lambda key: median(timings, key)
+    drawn = lambda key: median(drawing(timings), key)
+    return f"visible {med('visibleMs'):5.0f}, all {med('ms'):5.0f}; server {med('serverMs'):4.0f}; drawing " \
+           f"visible {drawn('visibleMs'):4.0f}, all {drawn('ms'):4.0f}; browser CPU {med('cpuMs'):5.0f}"
 
 
 def main() -> int:
@@ -201,15 +206,13 @@ def main() -> int:
     print(f"redrawing the knee-angle plot with the other severity's figure, median of {args.repeats} (interleaved):")
     for name, ms in react.items():
         print(f"  {name:26s} {ms:7.1f} ms  ({ms / base:4.2f} of Plotly.react)")
-    print("slider release to plots drawn (myelodysplasia), median ms = server + drawing; goals 200 warm, 250 cold")
+    print("slider release to plots drawn (myelodysplasia), median ms; goals 200 warm, 250 cold")
     for case, runs in (("warm", warm), ("cold", cold)):
         for name, timings in runs.items():
             print(f"  {case} {name:6s} (n = {len(timings):2d})  {split(timings)}")
         if "before" in runs:
             ratio = lambda key: median(runs["after"], key) / median(runs["before"], key)
-            drawing = {name: [{k: t.get(k, t["ms"]) - t["serverMs"] for k in ("visibleMs", "ms")} for t in timings]
-                       for name, timings in runs.items()}
-            drawn = lambda key: median(drawing["after"], key) / median(drawing["before"], key)
+            drawn = lambda key: median(drawing(runs["after"]), key) / median(drawing(runs["before"]), key)
             print(f"  {case} after / before: total visible {ratio('visibleMs'):4.2f}, all {ratio('ms'):4.2f}; "
                   f"drawing visible {drawn('visibleMs'):4.2f}, all {drawn('ms'):4.2f}; browser CPU {ratio('cpuMs'):4.2f}")
     print(f"cpu: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f} at the end")

@@ -153,6 +153,34 @@ def test_plots_in_view_are_drawn_before_those_out_of_view(page, server):
     assert page.errors == [], page.errors
 
 
+def test_only_a_slow_wait_spins_and_dims(page, server):
+    """A cached answer replaces the plots without the spinner or the dimming; a wait of more than 300 ms
+    (here an answer held back 1.5 s) shows both, until its result is drawn."""
+    open_dashboard(page, server, "preset=myelodysplasia&severity=50&steps=10")
+    release_slider(page, 60)
+    wait_rendered(page, 2)  # both severities now in the server's cache
+    page.evaluate("""() => { window.slowSeen = [];
+        const note = () => window.slowSeen.push(document.getElementById('plots').classList.contains('stale')
+            + ' ' + document.getElementById('busy').classList.contains('slow'));
+        new MutationObserver(note).observe(document.getElementById('plots'), {attributes: true});
+        new MutationObserver(note).observe(document.getElementById('busy'), {attributes: true}); }""")
+    release_slider(page, 50)
+    wait_rendered(page, 3)
+    assert not any("true" in seen for seen in page.evaluate("window.slowSeen"))
+
+    def held_back(route):
+        page.wait_for_timeout(1500)
+        route.continue_()
+
+    page.route("**/api/simulate", held_back)
+    page.evaluate("window.slowSeen = []")
+    release_slider(page, 60)
+    wait_rendered(page, 4)
+    seen = page.evaluate("window.slowSeen")
+    assert "true true" in seen and seen[-1] == "false false", seen  # both on while it waited, off once drawn
+    assert page.errors == [], page.errors
+
+
 def test_a_falling_case_shows_the_fall_status(page, server, screenshots):
     open_dashboard(page, server, FALLING)
     status = page.get_attribute("#status", "data-status")
