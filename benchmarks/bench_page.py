@@ -211,10 +211,11 @@ def main() -> int:
         for name, timings in runs.items():
             print(f"  {case} {name:6s} (n = {len(timings):2d})  {split(timings)}")
         if "before" in runs:
-            ratio = lambda key: median(runs["after"], key) / median(runs["before"], key)
-            drawn = lambda key: median(drawing(runs["after"]), key) / median(drawing(runs["before"]), key)
-            print(f"  {case} after / before: total visible {ratio('visibleMs'):4.2f}, all {ratio('ms'):4.2f}; "
-                  f"drawing visible {drawn('visibleMs'):4.2f}, all {drawn('ms'):4.2f}; browser CPU {ratio('cpuMs'):4.2f}")
+            after, before = runs["after"], runs["before"]
+            ratio = {key: median(after, key) / median(before, key) for key in ("visibleMs", "ms", "cpuMs")}
+            drawn = {key: median(drawing(after), key) / median(drawing(before), key) for key in ("visibleMs", "ms")}
+            print(f"  {case} after / before: total visible {ratio['visibleMs']:4.2f}, all {ratio['ms']:4.2f}; "
+                  f"drawing visible {drawn['visibleMs']:4.2f}, all {drawn['ms']:4.2f}; browser CPU {ratio['cpuMs']:4.2f}")
     print(f"cpu: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f} at the end")
     return 0
 
