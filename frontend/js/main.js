@@ -12,7 +12,7 @@ import { downloadCSV, downloadJSON, downloadPNG } from "./downloads.js";
 import { FitView } from "./fit-view.js";
 import { MeasuredGait } from "./measured.js";
 import { MomentRange } from "./moment-range.js";
-import { resizeAll } from "./plot-base.js";
+import { drawnInView, resizeAll } from "./plot-base.js";
 import { LatestRunner } from "./latest.js";
 import { meta, setMeta } from "./meta.js";
 import { ModelOptions, modelSchema } from "./model-options.js";
@@ -35,7 +35,7 @@ const page = {
   presets: new Map(),
   normals: new Map(), // normalBody JSON → cycle legs of the model's normal gait
   normalResults: new Map(), // normalBody JSON → the normal gait's analysis (About the model, its cycle)
-  timings: [], // ms from a request (e.g. slider release) to the plots drawn
+  timings: [], // ms from a request (e.g. slider release) to every plot drawn; visibleMs: those in the window
   warming: false, // the server said "warming" at start-up and no result has come yet
   booted: false, // every part of the state (controls, sweep, atlas, scenarios) is read from the URL
 };
@@ -47,6 +47,11 @@ let scenarios; // pinned scenarios, the measured gait and the moment range: deco
 let measured;
 let busySince = 0;
 let busyTimer = null;
+let slowTimer = null; // set from the start of a wait to its end (setBusy(false))
+/** A wait shorter than this (ms) neither spins the spinner nor dims the plots: no flicker on a fast answer,
+ * and no animation competing with the drawing for the CPU (about a third of a redraw's browser CPU time in
+ * headless Chromium, benchmarks/bench_page.py; docs/speed.md). */
+const SLOW_WAIT_MS = 300;
 
 // For tests and the curious: the state, the last result and the measured timings.
 window.pathogait = page;
@@ -61,15 +66,24 @@ function syncURL(push = false) {
   else history.replaceState(null, "", search);
 }
 
+/** The spinner turning and the plots dimmed: from SLOW_WAIT_MS into a wait. */
+function showSlowWait(on) {
+  $("busy").classList.toggle("slow", on);
+  $("plots").classList.toggle("stale", on);
+}
+
 function setBusy(busy) {
   document.body.dataset.busy = String(busy);
   $("busy").classList.toggle("active", busy);
-  $("plots").classList.toggle("stale", busy);
   clearInterval(busyTimer);
   if (!busy) {
+    clearTimeout(slowTimer);
+    slowTimer = null;
+    showSlowWait(false);
     $("busy-text").textContent = page.result ? "Up to date" : "Idle";
     return;
   }
+  slowTimer ??= setTimeout(() => showSlowWait(true), SLOW_WAIT_MS);
   busySince = performance.now();
   const tick = () => {
     const what = page.warming ? "Preparing the simulator (first start only)…" : "Simulating…";
@@ -104,6 +118,7 @@ const refsOf = (state) => referenceCurves(state.reference, state.hip).catch(() =
 
 async function show(result, state, info) {
   const receivedAt = performance.now();
+  clearTimeout(slowTimer); // the answer is here: the drawing follows at once, without a slow-wait animation
   page.result = result;
   page.shown = { key: simulationKey(state), label: traceLabels(state, page.presets).pathological };
   markOutdated(null);
@@ -112,11 +127,14 @@ async function show(result, state, info) {
   const normal = result.cycle ? null : normalOf(state);
   const refs = result.reference_curves ? null : await refsOf(state);
   if (page.result !== result) return;
-  await renderResult(result, state, page.presets, stick, { normalCycle: normal ?? null, refs });
+  const drawn = renderResult(result, state, page.presets, stick, { normalCycle: normal ?? null, refs });
+  await drawnInView();
+  const visibleMs = performance.now() - info.requestedAt;
+  await drawn;
   await drawComparison();
   const now = performance.now();
   const ms = now - info.requestedAt;
-  page.timings.push({ ms, serverMs: receivedAt - info.requestedAt, drawMs: now - receivedAt,
+  page.timings.push({ ms, visibleMs, serverMs: receivedAt - info.requestedAt, drawMs: now - receivedAt,
     preset: state.preset, severity: state.severity, status: result.status });
   document.body.dataset.renders = String(Number(document.body.dataset.renders) + 1);
   document.body.dataset.lastMs = ms.toFixed(0);
