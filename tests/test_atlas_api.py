@@ -12,6 +12,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from pathogait.analysis.atlas import AXES, axis_range, cell_summary
+from pathogait.api.lean import answer
 from pathogait.api.schemas.requests import AtlasIn
 from pathogait.api.services import worker as jobs
 from pathogait.api.services.atlas_jobs import AtlasJobs
@@ -89,9 +90,9 @@ def test_the_axes_and_their_ranges(client):
 def _slow_walk(seconds: float):
     """A pool call answering a walking cell after ``seconds``."""
     async def run(func, request, data_dir):
-        assert func is jobs.simulate_json
+        assert func is jobs.simulate_answer
         await asyncio.sleep(seconds)
-        return jobs.encode({"input": request.canonical(), "severity_pct": request.severity_pct,
+        return answer({"input": request.canonical(), "severity_pct": request.severity_pct,
                             "status": "walking-converged", "message": "", "effort": None, "comparison": None,
                             "spatiotemporal": None, "failure": None, "steps": []})
     return run
@@ -141,7 +142,7 @@ def stubbed(make_client):
     """An app whose pool answers a fall at once, without a cache (every request is validated)."""
     with make_client(cache_size=0) as c:
         async def run(func, request, data_dir):
-            return jobs.encode({"input": request.canonical(), "severity_pct": request.severity_pct, "status": "fell",
+            return answer({"input": request.canonical(), "severity_pct": request.severity_pct, "status": "fell",
                                 "message": "", "effort": None, "comparison": None, "spatiotemporal": None,
                                 "failure": None, "steps": []})
         c.app.state.pool.run = run

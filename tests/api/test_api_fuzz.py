@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 
 from contracts import assert_error
 
+from pathogait.api.lean import answer
 from pathogait.api.schemas.requests import SimulateIn, SweepIn
 from pathogait.clinical.pathology import ACTIONS, JOINTS, SIDES
 from pathogait.clinical.presets import PRESETS
@@ -48,9 +49,9 @@ FUZZ = settings(max_examples=60, deadline=None, suppress_health_check=[HealthChe
 def stubbed(make_client):
     """An app whose pool answers without simulating, and without a cache (every request is validated)."""
     async def run(func, request, data_dir):
-        return json.dumps({"status": "fell", "message": "", "input": request.canonical(), "cycle": None,
-                           "severity_pct": request.severity_pct, "effort": None, "comparison": None,
-                           "spatiotemporal": None}).encode()
+        return answer({"status": "fell", "message": "", "input": request.canonical(), "cycle": None,
+                       "severity_pct": request.severity_pct, "effort": None, "comparison": None,
+                       "spatiotemporal": None})
 
     with make_client(cache_size=0) as c:
         c.app.state.pool.run = run

@@ -5,9 +5,12 @@ from __future__ import annotations
 import json
 import math
 
+import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from pathogait.api.lean import DROPPED, EXACT, SIGNIFICANT_DIGITS
+from pathogait.api.lean import DROPPED, EXACT, SIGNIFICANT_DIGITS, answer, rounded
 
 #: The normal gait with the default number of steps: the answer the dashboard asks for first.
 NORMAL: dict = {}
@@ -79,6 +82,35 @@ def test_lean_and_full_bodies_are_each_byte_identical_for_identical_requests(own
     assert json.loads(again_full.content)["reference_curves"]
 
 
+def test_a_client_that_does_not_accept_gzip_gets_the_same_lean_body_plain(own_client, answers):
+    plain = own_client.post("/api/simulate", json=NORMAL, headers={"Accept-Encoding": "identity"})
+    assert plain.headers["x-pathogait-cache"] == "hit" and "content-encoding" not in plain.headers
+    assert plain.num_bytes_downloaded == len(plain.content) and plain.content == answers[0].content
+
+
+#: Floats of every magnitude, and those where rounding to 6 digits is hardest: about half way between two
+#: 6-digit decimals, and next to a power of ten.
+_floats = st.floats(allow_nan=False, allow_infinity=False)
+_ulp = st.sampled_from([-np.inf, None, np.inf])  # one ulp down, none, one up
+
+
+def _moved(x: float, towards) -> float:
+    return x if towards is None else float(np.nextafter(x, towards))
+
+
+_near_ties = st.builds(lambda k, e, towards: _moved((k + 0.5) * 10.0 ** e, towards),
+                       st.integers(10 ** 5, 10 ** 6 - 1), st.integers(-20, 20), _ulp)
+_near_powers = st.builds(lambda e, towards: _moved(10.0 ** e, towards), st.integers(-300, 300), _ulp)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.one_of(_floats, _near_ties, _near_powers), min_size=1, max_size=40)
+       .map(lambda xs: xs + [-x for x in xs]))
+def test_vectorised_shortening_is_pythons_to_the_last_bit(values):
+    expected = np.array([float(f"{v:.{SIGNIFICANT_DIGITS}g}") for v in values])
+    assert rounded(np.array(values)).view(np.int64).tolist() == expected.view(np.int64).tolist()
+
+
 def test_a_small_answer_is_not_compressed(client):
     r = client.get("/api/health", headers={"Accept-Encoding": "gzip"})
     assert r.status_code == 200 and "content-encoding" not in r.headers
@@ -97,7 +129,7 @@ def test_a_lean_body_always_belongs_to_the_full_body_it_answers(make_client, mon
                        {"status": "fell", "message": "second", "x": 2.0}])
 
         async def fake_run(func, request, data_dir):
-            return json.dumps({**next(bodies), "input": request.canonical()}).encode()
+            return answer({**next(bodies), "input": request.canonical()})
 
         monkeypatch.setattr(c.app.state.pool, "run", fake_run)
         first, second = (c.post("/api/simulate", json={"max_steps": 2}).json() for _ in range(2))

@@ -9,6 +9,7 @@ import pytest
 
 from pathogait.analysis.request import AnalysisRequest
 from pathogait.analysis.sweep import summarise
+from pathogait.api.lean import answer
 from pathogait.api.schemas.responses import SimulateOut
 from pathogait.clinical.cycle import ANGLES, MOMENTS
 
@@ -92,7 +93,7 @@ def requests_seen(client, monkeypatch):
 
     async def fake_run(func, request, data_dir):
         seen.append(request)
-        return b'{"status": "fell"}'
+        return answer({"status": "fell"})
 
     monkeypatch.setattr(client.app.state.pool, "run", fake_run)
     monkeypatch.setattr(client.app.state.cache, "size", 0)

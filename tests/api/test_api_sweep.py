@@ -5,6 +5,7 @@ from __future__ import annotations
 import time
 
 from pathogait.analysis import sweep
+from pathogait.api.lean import answer
 from pathogait.api.schemas.responses import SweepOut
 from pathogait.api.services import worker as jobs
 
@@ -30,12 +31,12 @@ def test_a_real_sweep_of_a_gait_that_cannot_walk(client):
 def _stand_in(threshold):
     """A pool call answering an analysis that walks below ``threshold`` % (the parts a sweep summarises)."""
     async def run(func, request, data_dir):
-        assert func is jobs.simulate_json
+        assert func is jobs.simulate_answer
         walking = request.severity_pct < threshold
         out = {"input": request.canonical(), "severity_pct": request.severity_pct,
                "status": "walking-converged" if walking else "fell", "message": "",
                "effort": None, "comparison": None, "spatiotemporal": None}
-        return jobs.encode({**out, "summary": sweep.summarise(out)})
+        return answer({**out, "summary": sweep.summarise(out)})
     return run
 
 

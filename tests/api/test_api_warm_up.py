@@ -11,6 +11,7 @@ import warnings
 import pytest
 
 from pathogait.api.app import create_app
+from pathogait.api.lean import answer
 from pathogait.api.services import worker as jobs
 from pathogait.api.services.pool import WorkerPool
 from pathogait.api.settings import Settings
@@ -35,7 +36,7 @@ class GatedPool:
             if self.fail:
                 raise RuntimeError("no compiler")
             return None
-        return jobs.encode({"status": "fell", "message": "stand-in", "input": args[0].canonical()})
+        return answer({"status": "fell", "message": "stand-in", "input": args[0].canonical()})
 
 
 @pytest.fixture
@@ -67,7 +68,7 @@ def test_simulations_wait_for_the_warm_up_of_every_worker(gated):
         pool.gate.set()
         thread.join(30)
         assert answers[0].status_code == 200 and answers[0].json()["message"] == "stand-in"
-        assert pool.calls == ["warm_up"] * 3 + ["simulate_json"]
+        assert pool.calls == ["warm_up"] * 3 + ["simulate_answer"]
         assert client.get("/api/health").json()["status"] == "ok"
 
 

@@ -16,6 +16,7 @@ from pathogait.api import errors
 from pathogait.api.body_limit import BodyLimit
 from pathogait.api.docs import add_docs
 from pathogait.api.frontend import mount_frontend
+from pathogait.api.lean import GZIP_LEVEL
 from pathogait.api.routes import api_router
 from pathogait.api.services import worker as jobs
 from pathogait.api.services.cache import ResultCache
@@ -26,11 +27,9 @@ LOG = logging.getLogger("pathogait.api")
 #: Limit of the warm-up in one worker (s): building the kernels is not a simulation, and takes minutes on a
 #: loaded machine (PATHOGAIT_SIM_TIMEOUT_S would kill it and leave every request to build them again).
 WARM_UP_TIMEOUT_S = 3600.0
-#: Bodies at least this large are gzipped for clients that accept it (a simulation's, Plotly.js, ...), at the
-#: fastest level: a lean normal-gait answer 13 kB instead of 11 kB at level 6, in a quarter of the CPU time
-#: (0.2 against 0.9 ms; Plotly.js 125 against 248 ms), and every response is compressed again when it is sent.
+#: Bodies at least this large are gzipped for clients that accept it (Plotly.js, a full simulation body, ...), at
+#: GZIP_LEVEL, each time it is sent; a lean simulation body comes gzipped from its worker (pathogait.api.lean).
 GZIP_MIN_BYTES = 1024
-GZIP_LEVEL = 1
 DESCRIPTION = ("Pathological gait from a five-link biped walking simulator (Ephanov & Hurmuzlu 2001): simulate a "
                "gait with muscle weakness, normalise it to the gait cycle, compare it with human reference data.")
 
@@ -61,7 +60,6 @@ def create_app(settings: Settings | None = None, warm_up: bool = False) -> FastA
                   docs_url=None, redoc_url=None)
     app.state.settings = settings
     app.state.cache = ResultCache(settings.cache_size)
-    app.state.lean_cache = ResultCache(settings.cache_size)
     errors.install(app)
     app.include_router(api_router)
     add_docs(app)

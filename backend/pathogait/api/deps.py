@@ -24,11 +24,6 @@ def get_cache(request: Request) -> ResultCache:
     return request.app.state.cache
 
 
-def get_lean_cache(request: Request) -> ResultCache:
-    """The lean bodies (pathogait.api.lean) of full bodies, keyed by the full body's fingerprint."""
-    return request.app.state.lean_cache
-
-
 def warming(request: Request) -> bool:
     """Whether the workers are still building the compiled kernels (``create_app(warm_up=True)``)."""
     task = request.app.state.warm_up
@@ -45,4 +40,3 @@ async def until_warm(request: Request) -> None:
 SettingsDep = Annotated[Settings, Depends(get_settings)]
 PoolDep = Annotated[WorkerPool, Depends(get_pool)]
 CacheDep = Annotated[ResultCache, Depends(get_cache)]
-LeanCacheDep = Annotated[ResultCache, Depends(get_lean_cache)]

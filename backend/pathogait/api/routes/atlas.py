@@ -10,11 +10,11 @@ from fastapi import APIRouter, Depends, Query, Request, Response
 from pathogait.analysis.atlas import AXES, axis_range
 from pathogait.api.deps import CacheDep, PoolDep, SettingsDep
 from pathogait.api.errors import FieldHTTPException
+from pathogait.api.lean import encode
 from pathogait.api.routes.simulate import ERRORS
 from pathogait.api.schemas.requests import AtlasIn
 from pathogait.api.schemas.responses import AtlasAxisRangeOut, AtlasOut, ErrorOut
 from pathogait.api.services.atlas_jobs import RUNNING, AtlasJob, AtlasJobs
-from pathogait.api.services.worker import encode
 from pathogait.clinical.presets import PRESETS
 
 router = APIRouter(tags=["atlas"])

@@ -2,15 +2,14 @@
 
 from __future__ import annotations
 
-import json
 from typing import Literal
 
 from fastapi import APIRouter, Body, Depends, Query, Request, Response
 from starlette.concurrency import run_in_threadpool
 
-from pathogait.api.deps import CacheDep, LeanCacheDep, PoolDep, SettingsDep, until_warm
+from pathogait.api.deps import CacheDep, PoolDep, SettingsDep, until_warm
 from pathogait.api.export import cycle_csv
-from pathogait.api.lean import fingerprint, lean_body
+from pathogait.api.lean import gunzipped
 from pathogait.api.schemas.requests import SimulateIn
 from pathogait.api.schemas.responses import ErrorOut, SimulateOut
 from pathogait.api.services import dispatch as runs
@@ -29,7 +28,7 @@ async def _object_or_nothing(request: Request) -> None:
 
 @router.post("/simulate", response_model=SimulateOut, dependencies=[Depends(_object_or_nothing)], responses={
     **ERRORS, 200: {"content": {"text/csv": {}}, "description": "the analysis (JSON), or its gait cycle (CSV)"}})
-async def simulate(http: Request, pool: PoolDep, cache: CacheDep, lean_cache: LeanCacheDep, settings: SettingsDep,
+async def simulate(http: Request, pool: PoolDep, cache: CacheDep, settings: SettingsDep,
                    body: SimulateIn = Body(None),
                    format: Literal["json", "csv"] = Query("json", description="json: the analysis; csv: its cycle"),
                    detail: Literal["lean", "full"] = Query(
@@ -39,15 +38,16 @@ async def simulate(http: Request, pool: PoolDep, cache: CacheDep, lean_cache: Le
     request = (body or SimulateIn()).to_core()
     key = runs.cache_key("simulate", request.canonical())
     await until_warm(http)
-    (full, cacheable), hit = await cache.get_or_compute(
+    (answer, _), hit = await cache.get_or_compute(
         key, lambda: runs.analysis(pool, request, settings.data_dir), keep=lambda value: value[1])
     headers = {CACHE_HEADER: "hit" if hit else "miss"}
     if format == "csv":
-        out = json.loads(full)
+        out = answer.analysis()
         headers["X-Pathogait-Status"] = out["status"]
         return Response(cycle_csv(out), media_type="text/csv", headers=headers)
     if detail == "full":
-        return Response(full, media_type="application/json", headers=headers)
-    lean, _ = await lean_cache.get_or_compute(fingerprint(full), lambda: run_in_threadpool(lean_body, full),
-                                              keep=lambda _: cacheable)
-    return Response(lean, media_type="application/json", headers=headers)
+        return Response(await run_in_threadpool(lambda: answer.full), media_type="application/json", headers=headers)
+    if "gzip" in http.headers.get("Accept-Encoding", ""):  # GZipMiddleware's test; it passes this body through
+        return Response(answer.lean_gz, media_type="application/json",
+                        headers={**headers, "Content-Encoding": "gzip", "Vary": "Accept-Encoding"})
+    return Response(gunzipped(answer.lean_gz), media_type="application/json", headers=headers)

@@ -1,8 +1,9 @@
-"""Analyses and sweeps through the worker pool: admission, wall-clock limit, JSON bodies ready to cache.
+"""Analyses and sweeps through the worker pool: admission, wall-clock limit, results ready to cache.
 
-Each runner first checks the reference (a cached result needs no check), then returns ``(body, cacheable)``:
-the encoded JSON body, and False when it reports a timeout (which depends on the load, not on the request).
-A sweep's points are analyses like those of POST /api/simulate and share its cache entries both ways.
+Each runner first checks the reference (a cached result needs no check), then returns ``(result, cacheable)``:
+an analysis' :class:`~pathogait.api.lean.Answer` or a sweep's JSON body, and False when it reports a timeout
+(which depends on the load, not on the request). A sweep's points, an atlas' cells and a fit's candidates are
+analyses like those of POST /api/simulate and share its cache entries both ways.
 """
 
 from __future__ import annotations
@@ -14,11 +15,11 @@ from starlette.concurrency import run_in_threadpool
 
 from pathogait.analysis import fit, sweep
 from pathogait.analysis.request import AnalysisRequest
+from pathogait.api.lean import Answer, answer, encode
 from pathogait.api.schemas.responses import TIMEOUT, SimulateOut
 from pathogait.api.services import worker as jobs
 from pathogait.api.services.cache import ResultCache
 from pathogait.api.services.pool import CallTimeout, WorkerPool
-from pathogait.api.services.worker import encode
 from pathogait.clinical.measured import MeasuredCycle
 from pathogait.clinical.norms import Norms, load_norms
 from pathogait.errors import InputError, PathogaitError
@@ -59,25 +60,26 @@ def timeout_result(request: AnalysisRequest, exc: CallTimeout) -> dict:
     return {**out, "summary": sweep.summarise(out)}
 
 
-async def analysis(pool: WorkerPool, request: AnalysisRequest, data_dir) -> tuple[bytes, bool]:
+async def analysis(pool: WorkerPool, request: AnalysisRequest, data_dir) -> tuple[Answer, bool]:
     await check_reference(request, data_dir)
     async with pool.admission():
-        return await _analysis_body(pool, request, data_dir)
+        return await _analysis_answer(pool, request, data_dir)
 
 
-async def _analysis_body(pool: WorkerPool, request: AnalysisRequest, data_dir) -> tuple[bytes, bool]:
+async def _analysis_answer(pool: WorkerPool, request: AnalysisRequest, data_dir) -> tuple[Answer, bool]:
     try:
-        return await pool.run(jobs.simulate_json, request, data_dir), True
+        return await pool.run(jobs.simulate_answer, request, data_dir), True
     except CallTimeout as exc:
-        return encode(timeout_result(request, exc)), False
+        return answer(timeout_result(request, exc)), False
 
 
 async def cached_analysis(pool: WorkerPool, cache: ResultCache, request: AnalysisRequest, data_dir) -> dict:
-    """The request's analysis (decoded), from (and into) the /api/simulate cache; the caller holds admission."""
-    (body, _), _ = await cache.get_or_compute(cache_key("simulate", request.canonical()),
-                                              lambda: _analysis_body(pool, request, data_dir),
-                                              keep=lambda value: value[1])
-    return json.loads(body)
+    """The request's analysis (a copy of its own), from (and into) the /api/simulate cache; the caller holds
+    admission."""
+    (result, _), _ = await cache.get_or_compute(cache_key("simulate", request.canonical()),
+                                                lambda: _analysis_answer(pool, request, data_dir),
+                                                keep=lambda value: value[1])
+    return result.analysis()
 
 
 def _bridge(loop: asyncio.AbstractEventLoop, one):

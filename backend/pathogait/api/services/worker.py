@@ -2,25 +2,20 @@
 
 from __future__ import annotations
 
-import json
-
 from pathogait.analysis.analyse import analyse
 from pathogait.analysis.request import AnalysisRequest
 from pathogait.analysis.sweep import summarise
+from pathogait.api.lean import Answer, answer
 from pathogait.control.constraints import GaitParameters
 from pathogait.engine.options import SimulationOptions
 from pathogait.engine.walk import simulate
 
 
-def encode(data) -> bytes:
-    """Compact JSON (no NaN) as bytes: a response body."""
-    return json.dumps(data, allow_nan=False, separators=(",", ":")).encode()
-
-
-def simulate_json(request: AnalysisRequest, data_dir) -> bytes:
-    """The analysis of ``request`` and its ``summary`` (a sweep point's) as a response body, encoded in the worker."""
+def simulate_answer(request: AnalysisRequest, data_dir) -> Answer:
+    """The analysis of ``request`` and its ``summary`` (a sweep point's) as the cache keeps it: the lean body is
+    made here, in the worker, and the full one only when it is asked for (:class:`pathogait.api.lean.Answer`)."""
     out = analyse(request, data_dir)
-    return encode({**out, "summary": summarise(out)})
+    return answer({**out, "summary": summarise(out)})
 
 
 def warm_up() -> None:
