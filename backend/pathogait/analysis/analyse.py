@@ -91,12 +91,12 @@ def analyse(request: AnalysisRequest, data_dir=None, params: BipedParameters = B
         out["pathology_note"] = out["message"] = (
             f"{request.preset} is not simulated: its knee-extension cap is a fraction of the normal gait's peak, "
             f"and the normal gait at these gait parameters completes no step ({normal.message})")
-    try:
-        legs = both_legs(result, side)
+    normal_legs = normal_cycles(request.gait, request.gains, request.max_steps, side, request.contact)
+    try:  # the normal gait's cycles are cached: a normal walk's are not extracted twice
+        legs = normal_legs if result is normal and normal_legs is not None else both_legs(result, side)
     except PathogaitError as exc:
         out["cycle_note"] = exc.detail
         return out
-    normal_legs = normal_cycles(request.gait, request.gains, request.max_steps, side, request.contact)
     cycle = legs[side]
     if not result.walking:
         out["cycle_note"] = "the last complete gait cycle before the walk failed"
@@ -111,9 +111,11 @@ def analyse(request: AnalysisRequest, data_dir=None, params: BipedParameters = B
     out["phases"] = {"standard": phase_list(std), "model": phase_list(own),
                      "model_toe_off_pct": cycle.toe_off_pct, "human_toe_off_pct": HUMAN_TOE_OFF_PCT}
     out["spatiotemporal"] = spatiotemporal(result, cycle)
-    out["effort"] = {side: _effort_with_change(effort(leg, own),
-                                               None if normal_legs is None else effort(normal_legs[side], own))
-                     for side, leg in legs.items()}
+    efforts = {side: effort(leg, own) for side, leg in legs.items()}
+    normal_efforts = efforts if normal_legs is legs else None if normal_legs is None else {
+        side: effort(leg, own) for side, leg in normal_legs.items()}
+    out["effort"] = {side: _effort_with_change(efforts[side], None if normal_efforts is None else normal_efforts[side])
+                     for side in legs}
     out["comparison"] = _comparisons(cycle, None if normal_legs is None else normal_legs[side], reference,
                                      params, own)
     out["stick_figure"] = stick_figure(result, cycle, params)

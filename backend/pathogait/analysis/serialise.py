@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import asdict
+from dataclasses import asdict, fields
 from functools import lru_cache
 
 import numpy as np
@@ -11,7 +11,9 @@ from pathogait.clinical.cycle import ANGLES, MOMENTS, LegCycle
 from pathogait.clinical.norms import load_norms
 from pathogait.clinical.scores import scale_moments
 from pathogait.control.constraints import GaitParameters
-from pathogait.engine.results import SimulationResult
+from pathogait.engine.results import SimulationResult, StepSummary
+
+_STEP_FIELDS = tuple(f.name for f in fields(StepSummary))
 
 
 def gait_dict(gait: GaitParameters) -> dict:
@@ -49,8 +51,13 @@ def simulation_summary(result: SimulationResult) -> dict:
         "failure": failure,
         "gait": gait_dict(result.gait),
         **steady_state(result),
-        "steps": [asdict(s) for s in result.steps],
+        "steps": [_step_dict(s) for s in result.steps],
     }
+
+
+def _step_dict(step: StepSummary) -> dict:
+    """A step's fields as a dict: asdict's, without its deep copy (they are numbers, strings and tuples)."""
+    return {name: getattr(step, name) for name in _STEP_FIELDS}
 
 
 def cycle_curves(cycle: LegCycle) -> dict:

@@ -21,6 +21,8 @@ def effort(cycle: LegCycle, phases: dict[str, tuple[float, float]] | None = None
     for name, bounds in phases.items():
         check_phase(name, bounds)
     windows = {"cycle": (0.0, 100.0), **phases}
+    empty = [is_empty(bounds) for bounds in windows.values()]
+    start, end = (np.array([bounds[i] for bounds in windows.values()]) / 100.0 * cycle.duration_s for i in (0, 1))
     t = cycle.time_s
     half_dt = 0.5 * np.diff(t)
     out = {}
@@ -30,15 +32,10 @@ def effort(cycle: LegCycle, phases: dict[str, tuple[float, float]] | None = None
         # cumulative trapezoidal integrals: a window's integral is the difference at its ends
         cumulative = np.zeros_like(integrands)
         np.cumsum((integrands[:, 1:] + integrands[:, :-1]) * half_dt, axis=1, out=cumulative[:, 1:])
-        out[joint] = {name: _effort(t, cumulative, bounds, cycle.duration_s) for name, bounds in windows.items()}
+        squared, absolute, positive, negative = (np.interp(end, t, c) - np.interp(start, t, c) for c in cumulative)
+        with np.errstate(divide="ignore", invalid="ignore"):  # empty windows (no time) are None below
+            rms = np.sqrt(np.where(0.0 > squared, 0.0, squared) / (end - start))
+        measures = zip(rms.tolist(), absolute.tolist(), positive.tolist(), negative.tolist())
+        out[joint] = {name: dict.fromkeys(MEASURES) if none else dict(zip(MEASURES, values))
+                      for name, none, values in zip(windows, empty, measures)}
     return out
-
-
-def _effort(t, cumulative, bounds, duration_s) -> dict[str, float | None]:
-    """The measures between ``bounds`` (% of the cycle) from the cumulative integrals of τ², |τ|, P⁺, P⁻."""
-    if is_empty(bounds):
-        return dict.fromkeys(MEASURES)
-    start, end = (b / 100.0 * duration_s for b in bounds)
-    squared, absolute, positive, negative = (np.interp(end, t, c) - np.interp(start, t, c) for c in cumulative)
-    return dict(zip(MEASURES, (float(np.sqrt(max(squared, 0.0) / (end - start))), float(absolute),
-                               float(positive), float(negative))))

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import math
 from collections.abc import Mapping, Sequence
 from types import MappingProxyType
 
@@ -84,14 +85,14 @@ def within_band(model, ref_mean, ref_sd, k: float = 1.0) -> float:
     return float("nan") if np.isnan(distance).any() else float(100.0 * np.mean(distance <= k))
 
 
-def _phase_masks(phases: Mapping[str, tuple[float, float]], n: int) -> dict[str, np.ndarray]:
-    """Sample masks on an n-sample grid by :func:`~pathogait.clinical.phases.phase_mask` (empty phases: none)."""
+@functools.lru_cache(maxsize=256)
+def _phase_samples(phases: tuple[tuple[str, tuple[float, float]], ...], n: int) -> tuple[np.ndarray, ...]:
+    """Per phase, the indices of its samples on an n-sample grid by :func:`~pathogait.clinical.phases.phase_mask`
+    (empty phases: none); cached, as every joint of a comparison and every analysis of a gait share them."""
     percent = np.linspace(0.0, 100.0, n)
-    masks = {}
-    for name, bounds in phases.items():
+    for name, bounds in phases:
         check_phase(name, bounds)
-        masks[name] = phase_mask(percent, bounds)
-    return masks
+    return tuple(np.flatnonzero(phase_mask(percent, bounds)) for _, bounds in phases)
 
 
 def phase_deviations(model, ref_mean, ref_sd=None,
@@ -107,22 +108,23 @@ def phase_deviations(model, ref_mean, ref_sd=None,
     deviation = model - ref_mean
     in_sd = None if ref_sd is None else deviation / _aligned(_cycle(ref_sd, "ref_sd"), deviation)[0]
     out = {}
-    for name, mask in _phase_masks(phases, len(deviation)).items():
-        out[name] = {"start": float(phases[name][0]), "end": float(phases[name][1]),
-                     "mean_deviation": _mean(deviation[mask]),
-                     "mean_deviation_sd": None if in_sd is None else _mean(in_sd[mask])}
+    for (name, (start, end)), samples in zip(phases.items(), _phase_samples(tuple(phases.items()), len(deviation))):
+        out[name] = {"start": float(start), "end": float(end), "mean_deviation": _mean(deviation, samples),
+                     "mean_deviation_sd": None if in_sd is None else _mean(in_sd, samples)}
     return out
 
 
-def _mean(values: np.ndarray) -> float:
-    return float(np.mean(values)) if len(values) else float("nan")
+def _mean(values: np.ndarray, samples: np.ndarray) -> float:
+    """The mean of ``values[samples]``, NaN if there is none: np.mean's sum (pairwise) over the count, without
+    its overhead."""
+    return float(np.add.reduce(values[samples])) / len(samples) if len(samples) else float("nan")
 
 
 def _json_ready(value, where: str, nulls: list[str]):
     """Floats as floats, NaN as None (its path appended to ``nulls``); dicts recursively."""
     if isinstance(value, dict):
         return {k: _json_ready(v, f"{where}.{k}", nulls) for k, v in value.items()}
-    if isinstance(value, float) and not np.isfinite(value):
+    if isinstance(value, float) and not math.isfinite(value):
         nulls.append(where)
         return None
     return value
@@ -237,11 +239,13 @@ def gps_percentile(score: float, reference: Norms, quantity: str = "angle",
                        f"{reference.side}) against the mean of the others")}
 
 
+@functools.lru_cache(maxsize=32)
 def scale_moments(reference: Norms, body_mass_kg: float) -> Norms:
     """The reference with its moment curves (N.m/kg) multiplied by ``body_mass_kg``, in N.m.
 
     For comparison with model joint torques (the biped's total mass is 40 kg). The title names the mass and
-    the population group ("adults" or "children"); other quantities are unchanged.
+    the population group ("adults" or "children"); other quantities are unchanged. Cached (per reference
+    object and mass): the result is read-only, as the reference is.
     """
     if not (np.isfinite(body_mass_kg) and body_mass_kg > 0):
         raise PathogaitError("body_mass_kg", f"must be a positive number of kg, got {body_mass_kg}")
