@@ -1,4 +1,8 @@
-"""Dependencies of the routes: the settings, worker pool and cache held by the application."""
+"""Dependencies of the routes: the settings, worker pool and cache held by the application.
+
+The getters are ``async`` although they do not wait: FastAPI runs a plain function dependency in its thread
+pool, a round trip of about 0.1 ms (and a wake-up of a thread) per dependency and request.
+"""
 
 from __future__ import annotations
 
@@ -12,15 +16,15 @@ from pathogait.api.services.pool import WorkerPool
 from pathogait.api.settings import Settings
 
 
-def get_settings(request: Request) -> Settings:
+async def get_settings(request: Request) -> Settings:
     return request.app.state.settings
 
 
-def get_pool(request: Request) -> WorkerPool:
+async def get_pool(request: Request) -> WorkerPool:
     return request.app.state.pool
 
 
-def get_cache(request: Request) -> ResultCache:
+async def get_cache(request: Request) -> ResultCache:
     return request.app.state.cache
 
 
