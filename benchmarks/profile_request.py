@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
-"""Where the time of one analysis goes: simulation, cycle extraction, comparisons, the rest, JSON (issue 12).
+"""Where the time of one analysis goes: simulation, cycle extraction, comparisons, the rest, its answer (issue 12).
 
     python benchmarks/profile_request.py [--preset myelodysplasia --severity 100] [--repeats 5] [--api]
 
 Times each part of :func:`pathogait.analysis.analyse.analyse` in this process (median of --repeats runs after a
 warm-up, so the model's normal gait and the reference curves are cached as in a server's worker): the
 simulation of the request's walk, both legs' cycles, the comparisons with the reference and the normal gait,
-the rest of the analysis (summary, phases, effort, stick figure), and the JSON encoding of the body; for
+the rest of the analysis (summary, phases, effort, stick figure), and the worker's answer (the lean JSON body,
+gzipped, and the analysis pickled: :func:`pathogait.api.lean.answer`); for
 each of the compiled engine's full-state methods (BDF, the default, and Dormand–Prince), runs alternating. With
 --api it also starts `pathogait serve` (2 workers, loopback) and times the same request end to end (median,
 each request new: its severity moved by 1e-6 %), so the difference is the server's own share (HTTP, pool).
@@ -26,7 +27,8 @@ import httpx
 
 import pathogait.analysis.analyse as analyse_module
 from pathogait.analysis.request import AnalysisRequest
-from pathogait.api.services.worker import encode
+from pathogait.analysis.sweep import summarise
+from pathogait.api.lean import answer
 
 PARTS = {"simulation": ("simulate",), "cycles": ("both_legs", "normal_cycles"), "comparisons": ("_comparisons",)}
 
@@ -65,8 +67,8 @@ def in_process(request: AnalysisRequest, repeats: int, methods=("bdf", "rk45")) 
                 body = analyse_module.analyse(request)
                 spent["analysis"] = time.perf_counter() - t
                 t = time.perf_counter()
-                encode(body)
-                spent["json"] = time.perf_counter() - t
+                answer({**body, "summary": summarise(body)})  # as the worker's job ends
+                spent["answer"] = time.perf_counter() - t
                 if i:  # the first round warms up
                     runs[method].append(spent)
     finally:
@@ -75,7 +77,7 @@ def in_process(request: AnalysisRequest, repeats: int, methods=("bdf", "rk45")) 
     out = {}
     for method, rows in runs.items():
         parts = {part: 1000 * statistics.median(r.get(part, 0.0) for r in rows)
-                 for part in (*PARTS, "analysis", "json")}
+                 for part in (*PARTS, "analysis", "answer")}
         parts["rest"] = parts["analysis"] - sum(parts[p] for p in PARTS)
         out[method] = parts
     return out
@@ -112,15 +114,15 @@ def main() -> int:
     by_method = in_process(AnalysisRequest(preset=args.preset, severity_pct=args.severity), args.repeats)
     print(f"{args.preset} {args.severity:g} %, in process (median of {args.repeats}), ms, full state by:")
     print(f"  {'':12s} {'BDF':>14s} {'Dormand–Prince':>16s}")
-    for part in (*PARTS, "rest", "json", "total"):
+    for part in (*PARTS, "rest", "answer", "total"):
         cells = []
         for method in ("bdf", "rk45"):
             parts = by_method[method]
-            total = parts["analysis"] + parts["json"]
+            total = parts["analysis"] + parts["answer"]
             value = total if part == "total" else parts[part]
             cells.append(f"{value:7.1f} ({100 * value / total:4.1f} %)")
         print(f"  {part:12s} {cells[0]:>14s} {cells[1]:>16s}")
-    total = by_method["bdf"]["analysis"] + by_method["bdf"]["json"]
+    total = by_method["bdf"]["analysis"] + by_method["bdf"]["answer"]
     if args.api:
         def body_of(i):
             return {"pathology": {"preset": args.preset, "severity": args.severity - 1e-6 * (i + 5)}}

@@ -72,47 +72,48 @@ def _shortened_float(value: float) -> float:
 _OTHER_LEAVES = frozenset({str, int, bool, type(None)})
 
 
-def _shortened(tree):
-    """``tree`` with every float shortened (all in one :func:`rounded`); tuples become lists, as in JSON."""
+def _shortened(tree: dict) -> dict:
+    """``tree`` with every float shortened, all in one :func:`rounded`; tuples become lists, as in JSON.
+
+    One walk copies the tree and notes where each float goes (a dict's or list's item, or a whole list of
+    floats); the shortened floats are then put there.
+    """
     found: list[float] = []
+    items: list[tuple] = []  # (container, key, index in found) of each float that is an item
+    runs: list[tuple] = []  # (list, index in found) of each list of floats
 
-    def kind(items) -> str:  # "floats", "leaves" (no float) or "mixed"
-        types = set(map(type, items))
-        return "floats" if types == {float} else "leaves" if types <= _OTHER_LEAVES else "mixed"
-
-    def collect(value):
-        if isinstance(value, float):
-            found.append(value)
-        elif isinstance(value, dict):
-            for v in value.values():
-                collect(v)
-        elif isinstance(value, (list, tuple)):
-            what = kind(value)
-            if what == "floats":
-                found.extend(value)
-            elif what == "mixed":
-                for v in value:
-                    collect(v)
-
-    collect(tree)
-    short, at = rounded(np.array(found)).tolist(), 0
-
-    def rebuild(value):  # the same walk, taking the shortened floats in order
-        nonlocal at
-        if isinstance(value, float):
-            at += 1
-            return short[at - 1]
+    def copied(value):
         if isinstance(value, dict):
-            return {k: rebuild(v) for k, v in value.items()}
-        if isinstance(value, (list, tuple)):
-            what = kind(value)
-            if what == "floats":
-                at += len(value)
-                return short[at - len(value):at]
-            return list(value) if what == "leaves" else [rebuild(v) for v in value]
-        return value
+            out = {}
+            for k, v in value.items():
+                out[k] = item(out, k, v)
+            return out
+        types = set(map(type, value))
+        if types == {float}:
+            runs.append((out := list(value), len(found)))
+            found.extend(value)
+            return out
+        if types <= _OTHER_LEAVES:
+            return list(value)
+        out = []
+        for i, v in enumerate(value):
+            out.append(item(out, i, v))
+        return out
 
-    return rebuild(tree)
+    def item(container, key, value):
+        if isinstance(value, float):
+            items.append((container, key, len(found)))
+            found.append(value)
+            return value
+        return copied(value) if isinstance(value, (dict, list, tuple)) else value
+
+    out = copied(tree)
+    short = rounded(np.array(found)).tolist()
+    for container, key, at in items:
+        container[key] = short[at]
+    for floats, at in runs:
+        floats[:] = short[at:at + len(floats)]
+    return out
 
 
 def lean_body(analysis: dict) -> bytes:
