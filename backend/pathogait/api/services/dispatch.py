@@ -1,8 +1,9 @@
-"""Analyses and sweeps through the worker pool: admission, wall-clock limit, JSON bodies ready to cache.
+"""Analyses and sweeps through the worker pool: admission, wall-clock limit, results ready to cache.
 
-Each runner first checks the reference (a cached result needs no check), then returns ``(body, cacheable)``:
-the encoded JSON body, and False when it reports a timeout (which depends on the load, not on the request).
-A sweep's points are analyses like those of POST /api/simulate and share its cache entries both ways.
+Each runner first checks the reference (a cached result needs no check), then returns ``(result, cacheable)``:
+an analysis' :class:`~pathogait.api.lean.Answer` or a sweep's JSON body, and False when it reports a timeout
+(which depends on the load, not on the request). A sweep's points, an atlas' cells and a fit's candidates are
+analyses like those of POST /api/simulate and share its cache entries both ways.
 """
 
 from __future__ import annotations
@@ -14,13 +15,13 @@ from starlette.concurrency import run_in_threadpool
 
 from pathogait.analysis import fit, sweep
 from pathogait.analysis.request import AnalysisRequest
+from pathogait.api.lean import Answer, answer, encode
 from pathogait.api.schemas.responses import TIMEOUT, SimulateOut
 from pathogait.api.services import worker as jobs
 from pathogait.api.services.cache import ResultCache
 from pathogait.api.services.pool import CallTimeout, WorkerPool
-from pathogait.api.services.worker import encode
 from pathogait.clinical.measured import MeasuredCycle
-from pathogait.clinical.norms import Norms, load_norms
+from pathogait.clinical.norms import Norms, load_norms, resolve_data_dir
 from pathogait.errors import InputError, PathogaitError
 
 
@@ -32,17 +33,27 @@ def cache_key(kind: str, canonical: dict) -> str:
 REFERENCE_FIELDS = ("reference", "hip", "side")
 
 
+#: The references (id, data folder, hip, side) loaded once: load_norms answers them from its cache in about
+#: 20 µs, less than a round trip to a thread (about 120 µs); their first load reads CSV files, in a thread.
+_LOADED: set[tuple] = set()
+
+
 async def requested_norms(ref_id: str, data_dir, hip: str, side: str = "both") -> Norms:
     """The reference a request names; InputError (→ 422) for an unknown id or an option it lacks.
 
     These are the only checks of a request that need the data folder (a setting), so the schema cannot do them.
     """
+    loaded = (ref_id, resolve_data_dir(data_dir), hip, side)
     try:
-        return await run_in_threadpool(load_norms, ref_id, data_dir, hip, side)
+        if loaded in _LOADED:
+            return load_norms(ref_id, data_dir, hip, side)
+        norms = await run_in_threadpool(load_norms, ref_id, data_dir, hip, side)
     except PathogaitError as exc:
         if exc.field not in REFERENCE_FIELDS:
             raise  # the data folder itself is broken: a 500
         raise InputError(exc.field, exc.detail) from None
+    _LOADED.add(loaded)
+    return norms
 
 
 async def check_reference(request: AnalysisRequest, data_dir) -> None:
@@ -59,25 +70,26 @@ def timeout_result(request: AnalysisRequest, exc: CallTimeout) -> dict:
     return {**out, "summary": sweep.summarise(out)}
 
 
-async def analysis(pool: WorkerPool, request: AnalysisRequest, data_dir) -> tuple[bytes, bool]:
+async def analysis(pool: WorkerPool, request: AnalysisRequest, data_dir) -> tuple[Answer, bool]:
     await check_reference(request, data_dir)
     async with pool.admission():
-        return await _analysis_body(pool, request, data_dir)
+        return await _analysis_answer(pool, request, data_dir)
 
 
-async def _analysis_body(pool: WorkerPool, request: AnalysisRequest, data_dir) -> tuple[bytes, bool]:
+async def _analysis_answer(pool: WorkerPool, request: AnalysisRequest, data_dir) -> tuple[Answer, bool]:
     try:
-        return await pool.run(jobs.simulate_json, request, data_dir), True
+        return await pool.run(jobs.simulate_answer, request, data_dir), True
     except CallTimeout as exc:
-        return encode(timeout_result(request, exc)), False
+        return answer(timeout_result(request, exc)), False
 
 
 async def cached_analysis(pool: WorkerPool, cache: ResultCache, request: AnalysisRequest, data_dir) -> dict:
-    """The request's analysis (decoded), from (and into) the /api/simulate cache; the caller holds admission."""
-    (body, _), _ = await cache.get_or_compute(cache_key("simulate", request.canonical()),
-                                              lambda: _analysis_body(pool, request, data_dir),
-                                              keep=lambda value: value[1])
-    return json.loads(body)
+    """The request's analysis (a copy of its own), from (and into) the /api/simulate cache; the caller holds
+    admission."""
+    (result, _), _ = await cache.get_or_compute(cache_key("simulate", request.canonical()),
+                                                lambda: _analysis_answer(pool, request, data_dir),
+                                                keep=lambda value: value[1])
+    return result.analysis()
 
 
 def _bridge(loop: asyncio.AbstractEventLoop, one):
