@@ -67,6 +67,18 @@ def test_lu_solves_like_numpy():
     assert not bdf.lu_factor(np.zeros((10, 10)), piv)
 
 
+def test_newton_solve_is_that_of_the_full_newton_matrix():
+    # J = [[0, I], [A, B]] as bdf.jacobian fills it; the Schur complement's solve equals the 10 × 10 one
+    jac = np.zeros((10, 10))
+    jac[:5, 5:] = np.eye(5)
+    jac[5:] = RNG.normal(scale=3000.0, size=(5, 10))
+    b, c = RNG.normal(size=10), 2e-4
+    a, piv, x, r = np.empty((5, 5)), np.empty(5), b.copy(), np.empty(5)
+    assert bdf.newton_matrix(jac, c, a, piv)
+    bdf.newton_solve(jac, c, a, piv, x, r)
+    np.testing.assert_allclose(x, np.linalg.solve(np.eye(10) - c * jac, b), rtol=1e-10)
+
+
 def test_ndf_coefficients_are_those_of_shampine_and_reichelt():
     # α_k = (1 − κ_k) γ_k and the error constant κ_k γ_k + 1/(k + 1); order 1 is backward Euler's 1/2
     assert bdf.ALPHA[1] == pytest.approx(1.185) and bdf.ERROR_CONST[1] == pytest.approx(0.5 - 0.185)

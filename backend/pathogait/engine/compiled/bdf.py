@@ -8,6 +8,10 @@ The stiff linear term of the Slotine–Li law (−kd diag(M) s, eigenvalues near
 cheaper than the explicit Dormand–Prince pairs there: about 2.5 right-hand-side evaluations per step instead
 of 6, at a similar step (the full state is accuracy-, not stability-limited at rtol 1e-9).
 
+The Newton matrix I − c J has the structure of a second-order system, J = [[0, I], [A, B]] (q̇ is the
+second half of the state): eliminating the first half leaves the 5 × 5 matrix I − c B − c² A (its Schur
+complement), so each factorisation and each solve is of size 5, not 10.
+
 The step loop with events lives in :mod:`pathogait.engine.compiled.ode`; here are its pieces, allocation-free.
 """
 
@@ -64,14 +68,36 @@ def _r_matrix(order, factor, out):
             out[i, j] = out[i - 1, j] * (i - 1 - factor * j) / i
 
 
+def _u_matrices() -> np.ndarray:
+    """U[order] = R(1) of each order (MAX_ORDER + 1, 6, 6): the constant half of a re-spacing (by _r_matrix's
+    Python function: nothing is compiled at import)."""
+    u = np.zeros((MAX_ORDER + 1, MAX_ORDER + 1, MAX_ORDER + 1))
+    for order in range(MAX_ORDER + 1):
+        getattr(_r_matrix, "py_func", _r_matrix)(order, 1.0, u[order])
+    return u
+
+
+U = _u_matrices()
+
+
 @jit
-def _transpose_times(m, d, rows, tmp):
-    """d[:rows] ← mᵀ d[:rows] for the (rows, rows) corner of m; tmp (6, 10): scratch."""
+def change_spacing(d, order, factor, mats, tmp):
+    """Re-space the differences d[:order+1] from h to factor · h: D ← (R U)ᵀ D, R = R(factor), U = R(1) (the
+    product formed first: (order+1)³ products instead of a second pass over D); mats (2, 6, 6), tmp (6, 10):
+    scratch."""
+    r, ru, u, rows = mats[0], mats[1], U[order], order + 1
+    _r_matrix(order, factor, r)
+    for i in range(rows):
+        for j in range(rows):
+            acc = 0.0
+            for k in range(rows):
+                acc += r[i, k] * u[k, j]
+            ru[i, j] = acc
     for j in range(rows):
         for c in range(10):
             acc = 0.0
             for i in range(rows):
-                acc += m[i, j] * d[i, c]
+                acc += ru[i, j] * d[i, c]
             tmp[j, c] = acc
     for j in range(rows):
         for c in range(10):
@@ -79,51 +105,43 @@ def _transpose_times(m, d, rows, tmp):
 
 
 @jit
-def change_spacing(d, order, factor, mats, tmp):
-    """Re-space the differences d[:order+1] from h to factor · h: D ← (R U)ᵀ D = Uᵀ (Rᵀ D), R = R(factor),
-    U = R(1); mats (2, 6, 6), tmp (6, 10): scratch."""
-    _r_matrix(order, factor, mats[0])
-    _r_matrix(order, 1.0, mats[1])
-    _transpose_times(mats[0], d, order + 1, tmp)
-    _transpose_times(mats[1], d, order + 1, tmp)
-
-
-@jit
 def lu_factor(a, piv):
-    """In-place LU of the (10, 10) matrix a with partial pivoting (row swaps in piv); False if singular."""
-    for k in range(10):
+    """In-place LU of the square matrix a with partial pivoting (row swaps in piv); False if singular."""
+    n = a.shape[0]
+    for k in range(n):
         p, best = k, abs(a[k, k])
-        for i in range(k + 1, 10):
+        for i in range(k + 1, n):
             if abs(a[i, k]) > best:
                 p, best = i, abs(a[i, k])
         if best == 0.0:
             return False
         piv[k] = p
         if p != k:
-            for j in range(10):
+            for j in range(n):
                 a[k, j], a[p, j] = a[p, j], a[k, j]
         inv = 1.0 / a[k, k]
-        for i in range(k + 1, 10):
+        for i in range(k + 1, n):
             a[i, k] *= inv
             f = a[i, k]
             if f != 0.0:
-                for j in range(k + 1, 10):
+                for j in range(k + 1, n):
                     a[i, j] -= f * a[k, j]
     return True
 
 
 @jit
 def lu_solve(a, piv, b):
-    """Solve in place with the factors of lu_factor."""
-    for k in range(10):
+    """Solve in place with the factors of lu_factor (b[:n] for a of n × n)."""
+    n = a.shape[0]
+    for k in range(n):
         p = int(piv[k])
         if p != k:
             b[k], b[p] = b[p], b[k]
-    for i in range(10):
+    for i in range(n):
         for k in range(i):
             b[i] -= a[i, k] * b[k]
-    for i in range(9, -1, -1):
-        for k in range(i + 1, 10):
+    for i in range(n - 1, -1, -1):
+        for k in range(i + 1, n):
             b[i] -= a[i, k] * b[k]
         b[i] /= a[i, i]
 
@@ -150,17 +168,34 @@ def jacobian(t, y, f0, p, w, lim, ws, cmd, app, jac, yp, fp):
 
 @jit
 def newton_matrix(jac, c, a, piv):
-    """LU of I − c J into (a, piv); False if singular."""
-    for i in range(10):
-        for j in range(10):
-            a[i, j] = (1.0 if i == j else 0.0) - c * jac[i, j]
+    """LU of the Schur complement I − c B − c² A (5, 5) of I − c J, J = [[0, I], [A, B]], into (a, piv);
+    False if singular (then I − c J is too)."""
+    for i in range(5):
+        for j in range(5):
+            a[i, j] = (1.0 if i == j else 0.0) - c * jac[5 + i, 5 + j] - c * c * jac[5 + i, j]
     return lu_factor(a, piv)
 
 
 @jit
-def corrector(t_new, y_pred, c, psi, a, piv, rtol, atol, tol, p, w, lim, ws, cmd, app, y, d, dy, f, stats):
-    """Modified Newton iteration for y = y_pred + d, d − c f(t_new, y) + ψ = 0. Returns the iterations used,
-    or −(iterations) when it did not converge (rate ≥ 1 or too slow to reach tol, or a failed evaluation)."""
+def newton_solve(jac, c, a, piv, b, r):
+    """Solve (I − c J) x = b in place with the factors of newton_matrix: the second half from
+    (I − c B − c² A) x₂ = b₂ + c A b₁, then x₁ = b₁ + c x₂; r (5,): scratch."""
+    for i in range(5):
+        acc = b[5 + i]
+        for j in range(5):
+            acc += c * jac[5 + i, j] * b[j]
+        r[i] = acc
+    lu_solve(a, piv, r)
+    for i in range(5):
+        b[5 + i] = r[i]
+        b[i] += c * r[i]
+
+
+@jit
+def corrector(t_new, y_pred, c, psi, jac, a, piv, rtol, atol, tol, p, w, lim, ws, cmd, app, y, d, dy, f, r, stats):
+    """Modified Newton iteration for y = y_pred + d, d − c f(t_new, y) + ψ = 0 (jac, a, piv: newton_matrix's;
+    r (5,): scratch). Returns the iterations used, or −(iterations) when it did not converge (rate ≥ 1 or too
+    slow to reach tol, or a failed evaluation)."""
     for i in range(10):
         y[i], d[i] = y_pred[i], 0.0
     dy_norm_old = -1.0
@@ -170,7 +205,7 @@ def corrector(t_new, y_pred, c, psi, a, piv, rtol, atol, tol, p, w, lim, ws, cmd
             return -(k + 1)
         for i in range(10):
             dy[i] = c * f[i] - psi[i] - d[i]
-        lu_solve(a, piv, dy)
+        newton_solve(jac, c, a, piv, dy, r)
         dy_norm = rms_scaled(dy, y_pred, rtol, atol)
         rate = dy_norm / dy_norm_old if dy_norm_old > 0.0 else -1.0
         if rate >= 0.0 and (rate >= 1.0 or rate ** (NEWTON_MAXITER - k) / (1.0 - rate) * dy_norm > tol):

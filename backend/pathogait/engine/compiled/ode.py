@@ -237,8 +237,9 @@ def _integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, 
     _start(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws, cmd, app, kst, y, y_new, x,
            g, state, scratch, 1 if use_bdf else 4)
     if use_bdf:
-        # differences (8, 10); J; LU of I − c J; pivots; R and U; spare differences; seven vectors
-        bd = (np.zeros((bdf.MAX_ORDER + 3, 10)), np.empty((10, 10)), np.empty((10, 10)), np.empty(10),
+        # differences (8, 10); J; LU of the Newton matrix's Schur complement; pivots; R and R U; spare
+        # differences; seven vectors
+        bd = (np.zeros((bdf.MAX_ORDER + 3, 10)), np.empty((10, 10)), np.empty((5, 5)), np.empty(5),
               np.empty((2, bdf.MAX_ORDER + 1, bdf.MAX_ORDER + 1)), np.empty((bdf.MAX_ORDER + 1, 10)),
               np.empty((7, 10)))
         if state[3] == RUNNING:
@@ -430,8 +431,8 @@ def _advance_bdf(t_max, h_max, rtol, atol, p, w, lim, ev, watch, stats, ws, cmd,
                         state[3] = SINGULAR
                         break
                     lu_ok = True
-                iters = bdf.corrector(t_new, y_pred, c, psi, a, piv, rtol, atol, newton_tol, p, w, lim, ws, cmd, app,
-                                      y_new, d, dy, f, stats)
+                iters = bdf.corrector(t_new, y_pred, c, psi, jac, a, piv, rtol, atol, newton_tol, p, w, lim, ws, cmd,
+                                      app, y_new, d, dy, f, vec[6], stats)
                 if iters > 0 or jac_current:
                     break
                 stats[0] += 11
