@@ -25,6 +25,11 @@ from pathogait.engine.compiled.kernel import jit, rhs
 
 MAX_ORDER = 5
 NEWTON_MAXITER = 4
+# The corrector's convergence tolerance in units of the error tolerance (rms_scaled): its remaining error then
+# stays within 3 % of what the error test allows. scipy's BDF takes 0.03 only for rtol ≥ 1e-3 and √rtol below
+# (3e-5 at the full state's 1e-9, where it fails the corrector, and with it the Jacobian, more often); CVODE
+# takes 0.1.
+NEWTON_TOL = 0.03
 MIN_FACTOR, MAX_FACTOR = 0.2, 10.0
 # NDF coefficients κ (Shampine & Reichelt 1997, Table 1; 0 at order 5), γ_k = Σ_{j≤k} 1/j
 KAPPA = np.array([0.0, -0.1850, -1 / 9, -0.0823, -0.0415, 0.0])

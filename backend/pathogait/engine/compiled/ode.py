@@ -398,7 +398,7 @@ def _advance_bdf(t_max, h_max, rtol, atol, p, w, lim, ev, watch, stats, ws, cmd,
     t, h_abs, n = state[0], state[1], int(state[2])
     order, n_equal = int(state[9]), int(state[10])
     lu_ok = False
-    newton_tol = max(10 * EPS / rtol, min(0.03, rtol ** 0.5))
+    newton_tol = max(10 * EPS / rtol, bdf.NEWTON_TOL)
     while n < seg[0].size:
         min_step = 10 * (np.nextafter(t, np.inf) - t)
         if h_abs > h_max or h_abs < min_step:
