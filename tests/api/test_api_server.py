@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import os
+
 import httpx
 import pytest
 
 from contracts import assert_error
 from live import live_server
+from pathogait.api.server import kernel_cache_dir
 
 
 @pytest.fixture(scope="module")
@@ -29,3 +32,25 @@ def test_health_simulation_and_errors_over_http(server):
     assert httpx.post(url + "/api/simulate", json=body, timeout=60).headers["x-pathogait-cache"] == "hit"
     assert_error(httpx.post(url + "/api/simulate", json={"gait": {"speed": -1}}), 422, "gait.speed")
     assert "not installed" in httpx.get(url + "/").text
+
+
+def test_the_kernel_cache_is_where_numba_puts_it(monkeypatch):
+    pytest.importorskip("numba")
+    monkeypatch.delenv("NUMBA_CACHE_DIR", raising=False)
+    folder = kernel_cache_dir()
+    assert os.path.isdir(folder) and "NUMBA_CACHE_DIR" not in os.environ
+
+
+def test_nowhere_writable_for_the_kernels_gives_the_workers_a_private_folder(monkeypatch):
+    """A read-only site-packages and no writable home: numba finds no cache folder and would fail every
+    simulation, so serve points NUMBA_CACHE_DIR (inherited by its workers) at a new temporary folder."""
+    caching = pytest.importorskip("numba.core.caching")
+
+    def no_locator(py_func):
+        raise RuntimeError(f"cannot cache function {py_func.__qualname__!r}: no locator available")
+
+    monkeypatch.setattr(caching, "FunctionCache", no_locator)
+    monkeypatch.delenv("NUMBA_CACHE_DIR", raising=False)
+    folder = kernel_cache_dir()
+    assert os.environ["NUMBA_CACHE_DIR"] == folder and os.listdir(folder) == [] and os.access(folder, os.W_OK)
+    os.rmdir(folder)
