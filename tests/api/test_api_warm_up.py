@@ -10,12 +10,10 @@ import warnings
 
 import pytest
 
-from pathogait.api import app as app_module
 from pathogait.api.app import create_app
 from pathogait.api.services import worker as jobs
 from pathogait.api.services.pool import WorkerPool
 from pathogait.api.settings import Settings
-from pathogait.engine.compiled import ode
 
 with warnings.catch_warnings():
     warnings.simplefilter("ignore")
@@ -23,14 +21,14 @@ with warnings.catch_warnings():
 
 
 class GatedPool:
-    """WorkerPool.run stand-in: warm-up jobs wait for ``gate`` (or fail if ``fail``), analyses answer at once."""
+    """WorkerPool.run stand-in: warm-ups wait for ``gate`` (or fail if ``fail``), analyses answer at once."""
 
     def __init__(self, fail: bool = False):
         self.gate, self.fail, self.calls = threading.Event(), fail, []
 
     async def run(self, pool, func, *args, timeout_s=None):
         self.calls.append(func.__name__)
-        if func in (jobs.warm_up, jobs.build_sampler):
+        if func is jobs.warm_up:
             assert timeout_s > pool.timeout_s
             while not self.gate.is_set():
                 await asyncio.sleep(0.01)
@@ -63,14 +61,13 @@ def test_simulations_wait_for_the_warm_up_of_every_worker(gated):
         answers: list = []
         thread = _post_in_thread(client, answers)
         time.sleep(0.5)
-        # the request waits; one worker builds the kernels, another the sampler alone, none else yet
-        assert answers == [] and pool.calls == ["warm_up", "build_sampler"]
+        assert answers == [] and pool.calls == ["warm_up"]  # the request waits; only one worker builds first
         invalid = client.post("/api/sweep", json={"preset": "normal", "severities": [200]})
         assert invalid.status_code == 422 and answers == []  # an input error does not wait
         pool.gate.set()
         thread.join(30)
         assert answers[0].status_code == 200 and answers[0].json()["message"] == "stand-in"
-        assert pool.calls == ["warm_up", "build_sampler"] + ["warm_up"] * 3 + ["simulate_json"]
+        assert pool.calls == ["warm_up"] * 3 + ["simulate_json"]
         assert client.get("/api/health").json()["status"] == "ok"
 
 
@@ -88,24 +85,3 @@ def test_without_warm_up_nothing_is_built_at_start(monkeypatch, tmp_path):
     monkeypatch.setattr(WorkerPool, "run", lambda pool, func, *args, **kw: stand_in.run(pool, func, *args, **kw))
     with TestClient(create_app(Settings(workers=1, frontend_dir=tmp_path))) as client:
         assert client.get("/api/health").json()["status"] == "ok" and stand_in.calls == []
-
-
-def test_one_worker_warms_up_alone():
-    calls = []
-
-    class Pool:
-        size = 1
-
-        async def run(self, func, timeout_s):
-            calls.append(func.__name__)
-
-    asyncio.run(app_module._warm_up(Pool()))
-    assert calls == ["warm_up", "warm_up"]  # no sampler beside it; the second loads nothing new
-
-
-@pytest.mark.skipif(ode.kernels() is None, reason="numba is not importable")
-def test_the_sampler_is_built_for_the_types_a_step_samples_with():
-    """build_sampler's signature is the one a simulated step calls the sampler with (else the worker beside the
-    warm-up would build something nobody loads)."""
-    jobs.warm_up()
-    assert ode.kernels()[1].signatures == [jobs.sampler_signature()]

@@ -75,15 +75,12 @@ def create_app(settings: Settings | None = None, warm_up: bool = False) -> FastA
 
 
 async def _warm_up(pool: WorkerPool) -> None:
-    """One worker builds the kernels (numba writes them to its cache) while a second builds the sampler alone,
-    on another core (the first then loads it); then every worker loads them, together (all being idle, each takes
-    one of these calls). A failure is logged and left to the requests (each worker then builds the kernels on
-    its first call)."""
+    """One worker builds the kernels (numba writes them to its cache), then the others load them, together.
+    A failure is logged and left to the requests (each worker then builds the kernels on its first call)."""
     started = time.perf_counter()
     try:
-        first = [jobs.warm_up] + [jobs.build_sampler] * (pool.size > 1)
-        await asyncio.gather(*(pool.run(job, timeout_s=WARM_UP_TIMEOUT_S) for job in first))
-        await asyncio.gather(*(pool.run(jobs.warm_up, timeout_s=WARM_UP_TIMEOUT_S) for _ in range(pool.size)))
+        await pool.run(jobs.warm_up, timeout_s=WARM_UP_TIMEOUT_S)
+        await asyncio.gather(*(pool.run(jobs.warm_up, timeout_s=WARM_UP_TIMEOUT_S) for _ in range(pool.size - 1)))
     except Exception:
         LOG.exception("warming up the simulator failed; simulations will build the kernels themselves")
     else:
