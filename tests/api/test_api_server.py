@@ -50,7 +50,8 @@ def test_nowhere_writable_for_the_kernels_gives_the_workers_a_private_folder(mon
         raise RuntimeError(f"cannot cache function {py_func.__qualname__!r}: no locator available")
 
     monkeypatch.setattr(caching, "FunctionCache", no_locator)
-    monkeypatch.delenv("NUMBA_CACHE_DIR", raising=False)
+    monkeypatch.setenv("NUMBA_CACHE_DIR", "")  # recorded, so that the teardown removes what serve sets
+    monkeypatch.delenv("NUMBA_CACHE_DIR")
     folder = kernel_cache_dir()
     assert os.environ["NUMBA_CACHE_DIR"] == folder and os.listdir(folder) == [] and os.access(folder, os.W_OK)
     os.rmdir(folder)
