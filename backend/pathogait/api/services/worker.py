@@ -19,6 +19,6 @@ def simulate_answer(request: AnalysisRequest, data_dir) -> Answer:
 
 
 def warm_up() -> None:
-    """Build the compiled engine's kernels in this process (numba compiles them, about 25 s of CPU, the first
+    """Build the compiled engine's kernels in this process (numba compiles them, about 40 s of CPU, the first
     time; later it loads them from its on-disk cache in about a second) by simulating one normal step."""
     simulate(GaitParameters(), options=SimulationOptions(max_steps=1))
