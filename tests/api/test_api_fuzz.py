@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 
 from contracts import assert_error
 
+from pathogait.analysis.sweep import summarise
 from pathogait.api.lean import answer
 from pathogait.api.schemas.requests import SimulateIn, SweepIn
 from pathogait.clinical.pathology import ACTIONS, JOINTS, SIDES
@@ -48,10 +49,10 @@ FUZZ = settings(max_examples=60, deadline=None, suppress_health_check=[HealthChe
 @pytest.fixture(scope="module")
 def stubbed(make_client):
     """An app whose pool answers without simulating, and without a cache (every request is validated)."""
-    async def run(func, request, data_dir):
-        return answer({"status": "fell", "message": "", "input": request.canonical(), "cycle": None,
-                       "severity_pct": request.severity_pct, "effort": None, "comparison": None,
-                       "spatiotemporal": None})
+    async def run(func, request, data_dir):  # a fall, with its sweep summary as the worker adds it
+        out = {"status": "fell", "message": "", "input": request.canonical(), "cycle": None,
+               "severity_pct": request.severity_pct, "effort": None, "comparison": None, "spatiotemporal": None}
+        return answer({**out, "summary": summarise(out)})
 
     with make_client(cache_size=0) as c:
         c.app.state.pool.run = run
