@@ -84,19 +84,21 @@ def in_process(request: AnalysisRequest, repeats: int, methods=("bdf", "rk45")) 
 
 
 def through_api(body_of, repeats: int) -> float:
-    """Median ms of POST /api/simulate on a fresh local server (2 workers), each request new."""
+    """Median ms of POST /api/simulate on a fresh local server (2 workers), each request new, over one
+    kept-alive connection (as a browser's; a new httpx client per request adds its own set-up, ~20 ms)."""
     sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent))
     from bench_api import start_server
 
     process, url = start_server(2)
     try:
-        for i in range(4):  # load both workers' kernels and caches
-            httpx.post(url + "/api/simulate", json=body_of(-1 - i), timeout=600)
-        times = []
-        for i in range(repeats):
-            t = time.perf_counter()
-            httpx.post(url + "/api/simulate", json=body_of(i), timeout=600).raise_for_status()
-            times.append(1000 * (time.perf_counter() - t))
+        with httpx.Client(base_url=url, timeout=600) as client:
+            for i in range(4):  # load both workers' kernels and caches
+                client.post("/api/simulate", json=body_of(-1 - i))
+            times = []
+            for i in range(repeats):
+                t = time.perf_counter()
+                client.post("/api/simulate", json=body_of(i)).raise_for_status()
+                times.append(1000 * (time.perf_counter() - t))
     finally:
         process.send_signal(signal.SIGINT)
         process.wait(timeout=30)
