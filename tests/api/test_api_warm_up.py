@@ -10,6 +10,7 @@ import warnings
 
 import pytest
 
+from pathogait.analysis.sweep import summarise
 from pathogait.api.app import create_app
 from pathogait.api.lean import answer
 from pathogait.api.services import worker as jobs
@@ -36,7 +37,9 @@ class GatedPool:
             if self.fail:
                 raise RuntimeError("no compiler")
             return None
-        return answer({"status": "fell", "message": "stand-in", "input": args[0].canonical()})
+        out = {"status": "fell", "message": "stand-in", "input": args[0].canonical(), "cycle": None,
+               "severity_pct": args[0].severity_pct, "effort": None, "comparison": None, "spatiotemporal": None}
+        return answer({**out, "summary": summarise(out)})  # a fall, with its sweep summary as the worker adds it
 
 
 @pytest.fixture
@@ -49,8 +52,9 @@ def gated(monkeypatch, tmp_path):
     return make
 
 
-def _post_in_thread(client, out: list):
-    thread = threading.Thread(target=lambda: out.append(client.post("/api/simulate", json={"max_steps": 2})))
+def _post_in_thread(client, out: list, path: str = "/api/simulate", body: dict | None = None):
+    body = {"max_steps": 2} if body is None else body
+    thread = threading.Thread(target=lambda: out.append(client.post(path, json=body)))
     thread.start()
     return thread
 
@@ -86,3 +90,26 @@ def test_without_warm_up_nothing_is_built_at_start(monkeypatch, tmp_path):
     monkeypatch.setattr(WorkerPool, "run", lambda pool, func, *args, **kw: stand_in.run(pool, func, *args, **kw))
     with TestClient(create_app(Settings(workers=1, frontend_dir=tmp_path))) as client:
         assert client.get("/api/health").json()["status"] == "ok" and stand_in.calls == []
+
+
+#: A valid body of each route that simulates besides /api/simulate (a fit: flat angles, 101 rows).
+SIMULATING = {
+    "/api/sweep": {"preset": "poliomyelitis", "severities": [50], "max_steps": 2},
+    "/api/atlas": {"preset": "poliomyelitis", "max_steps": 2, "x": {"name": "severity", "lo": 0, "hi": 100, "n": 2},
+                   "y": {"name": "speed", "lo": 1.2, "hi": 1.6, "n": 2}},
+    "/api/fit": {"curves": {"percent": list(range(101)), "hip_flexion_deg": [0.0] * 101,
+                            "knee_flexion_deg": [0.0] * 101, "ankle_dorsiflexion_deg": [0.0] * 101}},
+}
+
+
+@pytest.mark.parametrize("path", list(SIMULATING))
+def test_every_simulating_route_waits_for_the_warm_up(gated, path):
+    pool, client = gated()
+    with client:
+        answers: list = []
+        thread = _post_in_thread(client, answers, path, SIMULATING[path])
+        time.sleep(0.5)
+        assert answers == [] and pool.calls == ["warm_up"]  # a fit's budget, an atlas' time limit not yet started
+        pool.gate.set()
+        thread.join(30)
+        assert answers and answers[0].status_code in (200, 202), answers[0].text if answers else "no answer"

@@ -8,7 +8,7 @@ from typing import Annotated, Literal
 from fastapi import APIRouter, Depends, Query, Request, Response
 
 from pathogait.analysis.atlas import AXES, axis_range
-from pathogait.api.deps import CacheDep, PoolDep, SettingsDep
+from pathogait.api.deps import CacheDep, PoolDep, SettingsDep, until_warm
 from pathogait.api.errors import FieldHTTPException
 from pathogait.api.lean import encode
 from pathogait.api.routes.simulate import ERRORS
@@ -44,11 +44,12 @@ def _body(job: AtlasJob, since: int, status: int = 200) -> Response:
 
 
 @router.post("/atlas", response_model=AtlasOut, status_code=202, responses=ERRORS)
-async def start_atlas(body: AtlasIn, pool: PoolDep, cache: CacheDep, settings: SettingsDep, jobs: JobsDep
-                      ) -> Response:
+async def start_atlas(http: Request, body: AtlasIn, pool: PoolDep, cache: CacheDep, settings: SettingsDep,
+                      jobs: JobsDep) -> Response:
     """Start an atlas (≤ 21 × 21 cells) and poll GET /api/atlas/{id}: 202 while it runs; an identical atlas
     running or kept is shared (200 once it has ended)."""
     base, x, y = body.to_core()
+    await until_warm(http)  # its time limit starts once the kernels are built
     job = await jobs.start(pool, cache, base, x, y, settings.data_dir)
     return _body(job, 0, 202 if job.state == RUNNING else 200)
 
