@@ -112,10 +112,13 @@ def analyse(request: AnalysisRequest, data_dir=None, params: BipedParameters = B
                      "model_toe_off_pct": cycle.toe_off_pct, "human_toe_off_pct": HUMAN_TOE_OFF_PCT}
     out["spatiotemporal"] = spatiotemporal(result, cycle)
     efforts = {side: effort(leg, own) for side, leg in legs.items()}
-    normal_efforts = efforts if normal_legs is legs else None if normal_legs is None else {
-        side: effort(leg, own) for side, leg in normal_legs.items()}
-    out["effort"] = {side: _effort_with_change(efforts[side], None if normal_efforts is None else normal_efforts[side])
-                     for side in legs}
+    if normal_legs is None:
+        normal_efforts = dict.fromkeys(legs)
+    elif normal_legs is legs:  # the normal walk itself: its efforts are those just computed
+        normal_efforts = efforts
+    else:
+        normal_efforts = {side: effort(leg, own) for side, leg in normal_legs.items()}
+    out["effort"] = {side: _effort_with_change(efforts[side], normal_efforts[side]) for side in legs}
     out["comparison"] = _comparisons(cycle, None if normal_legs is None else normal_legs[side], reference,
                                      params, own)
     out["stick_figure"] = stick_figure(result, cycle, params)

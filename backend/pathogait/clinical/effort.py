@@ -34,7 +34,7 @@ def effort(cycle: LegCycle, phases: dict[str, tuple[float, float]] | None = None
         np.cumsum((integrands[:, 1:] + integrands[:, :-1]) * half_dt, axis=1, out=cumulative[:, 1:])
         squared, absolute, positive, negative = (np.interp(end, t, c) - np.interp(start, t, c) for c in cumulative)
         with np.errstate(divide="ignore", invalid="ignore"):  # empty windows (no time) are None below
-            rms = np.sqrt(np.where(0.0 > squared, 0.0, squared) / (end - start))
+            rms = np.sqrt(np.maximum(squared, 0.0) / (end - start))
         measures = zip(rms.tolist(), absolute.tolist(), positive.tolist(), negative.tolist())
         out[joint] = {name: dict.fromkeys(MEASURES) if none else dict(zip(MEASURES, values))
                       for name, none, values in zip(windows, empty, measures)}
