@@ -7,7 +7,7 @@ import time
 
 from contracts import assert_error
 
-from pathogait.api.schemas.responses import SimulateOut
+from pathogait.api.schemas.simulate import SimulateOut
 from pathogait.api.services.pool import WorkerPool
 
 FAILS = {"gait": {"clearance": 0.5}}  # stops at once: a simulation that costs nothing

@@ -10,7 +10,7 @@ import pytest
 from pathogait.analysis.request import AnalysisRequest
 from pathogait.analysis.sweep import summarise
 from pathogait.api.lean import answer
-from pathogait.api.schemas.responses import SimulateOut
+from pathogait.api.schemas.simulate import SimulateOut
 from pathogait.clinical.cycle import ANGLES, MOMENTS
 
 #: Cannot walk (a 0.5 m swing-tip parabola): it stops at the first step within milliseconds, a real simulation

@@ -6,7 +6,7 @@ import time
 
 from pathogait.analysis import sweep
 from pathogait.api.lean import answer
-from pathogait.api.schemas.responses import SweepOut
+from pathogait.api.schemas.sweep import SweepOut
 from pathogait.api.services import worker as jobs
 
 FAILS = {"clearance": 0.5}  # no severity walks; each stops at once

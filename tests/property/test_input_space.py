@@ -9,7 +9,8 @@ from __future__ import annotations
 from hypothesis import HealthCheck, event, given, settings
 from strategies import simulate_bodies, sweep_bodies
 
-from pathogait.api.schemas.responses import SimulateOut, SweepOut
+from pathogait.api.schemas.simulate import SimulateOut
+from pathogait.api.schemas.sweep import SweepOut
 from pathogait.clinical.phases import is_empty
 
 SEEDED = dict(deadline=None, derandomize=True, database=None,

@@ -1,6 +1,6 @@
 """One JSON error body for every error, and the handlers that map exceptions to it.
 
-Shape (pinned by a test, declared as :class:`~pathogait.api.schemas.responses.ErrorOut`)::
+Shape (pinned by a test, declared as :class:`~pathogait.api.schemas.error.ErrorOut`)::
 
     {"ok": false, "status": 422, "error": "invalid_input", "message": "gait.speed: ...",
      "errors": [{"field": "gait.speed", "message": "..."}], "id": null}

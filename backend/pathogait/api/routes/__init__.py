@@ -3,7 +3,7 @@
 from fastapi import APIRouter
 
 from pathogait.api.routes import atlas, fit, meta, score, simulate, sweep
-from pathogait.api.schemas.responses import ErrorOut
+from pathogait.api.schemas.error import ErrorOut
 
 #: Any route can meet a bug: a 500 whose id is in the server log.
 api_router = APIRouter(prefix="/api", responses={500: {"model": ErrorOut, "description": "a bug (id logged)"}})

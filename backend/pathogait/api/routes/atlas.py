@@ -12,8 +12,9 @@ from pathogait.api.deps import CacheDep, PoolDep, SettingsDep, until_warm
 from pathogait.api.errors import FieldHTTPException
 from pathogait.api.lean import encode
 from pathogait.api.routes.simulate import ERRORS
+from pathogait.api.schemas.atlas import AtlasAxisRangeOut, AtlasOut
+from pathogait.api.schemas.error import ErrorOut
 from pathogait.api.schemas.requests import AtlasIn
-from pathogait.api.schemas.responses import AtlasAxisRangeOut, AtlasOut, ErrorOut
 from pathogait.api.services.atlas_jobs import RUNNING, AtlasJob, AtlasJobs
 from pathogait.clinical.presets import PRESETS
 

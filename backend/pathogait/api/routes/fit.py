@@ -7,8 +7,8 @@ from fastapi import APIRouter, Request
 from pathogait.analysis.request import AnalysisRequest
 from pathogait.api.deps import CacheDep, PoolDep, SettingsDep, until_warm
 from pathogait.api.routes.simulate import ERRORS
+from pathogait.api.schemas.measured import FitOut
 from pathogait.api.schemas.requests import FitIn
-from pathogait.api.schemas.responses import FitOut
 from pathogait.api.services import dispatch as runs
 
 router = APIRouter(tags=["measured gait"])

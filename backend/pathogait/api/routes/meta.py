@@ -15,8 +15,9 @@ from pathogait.analysis.sweep import TOLERANCE_PCT
 from pathogait.api.deps import CacheDep, PoolDep, SettingsDep, warming
 from pathogait.api.errors import FieldHTTPException
 from pathogait.api.schemas.requests import GaitIn, ModifierIn, PathologyIn, SimulateIn, SweepIn
-from pathogait.api.schemas.responses import (ErrorOut, HealthOut, MetaOut, PresetOut, ReferenceOut,
-                                             ReferenceSummaryOut)
+from pathogait.api.schemas.error import ErrorOut
+from pathogait.api.schemas.meta import HealthOut, MetaOut, PresetOut
+from pathogait.api.schemas.references import ReferenceOut, ReferenceSummaryOut
 from pathogait.api.services.dispatch import requested_norms
 from pathogait.clinical.norms import HIP_OPTIONS, NORM_SIDES, list_norms
 from pathogait.clinical.pathology import ACTIONS

@@ -9,8 +9,9 @@ from pathogait.api.deps import SettingsDep
 from pathogait.api.errors import FieldHTTPException
 from pathogait.api.export import columns_csv
 from pathogait.api.routes.simulate import ERRORS
+from pathogait.api.schemas.error import ErrorOut
+from pathogait.api.schemas.measured import ScoreOut
 from pathogait.api.schemas.requests import ScoreIn
-from pathogait.api.schemas.responses import ErrorOut, ScoreOut
 from pathogait.api.services.dispatch import requested_norms
 from pathogait.clinical.measured import score_measured, subject_columns
 from pathogait.clinical.norms import load_norms

@@ -10,8 +10,9 @@ from starlette.concurrency import run_in_threadpool
 from pathogait.api.deps import CacheDep, PoolDep, SettingsDep, until_warm
 from pathogait.api.export import cycle_csv
 from pathogait.api.lean import gunzipped
+from pathogait.api.schemas.error import ErrorOut
 from pathogait.api.schemas.requests import SimulateIn
-from pathogait.api.schemas.responses import ErrorOut, SimulateOut
+from pathogait.api.schemas.simulate import SimulateOut
 from pathogait.api.services import dispatch as runs
 from pathogait.errors import InputError
 

@@ -7,7 +7,7 @@ from fastapi import APIRouter, Request, Response
 from pathogait.api.deps import CacheDep, PoolDep, SettingsDep, until_warm
 from pathogait.api.routes.simulate import CACHE_HEADER, ERRORS
 from pathogait.api.schemas.requests import SweepIn
-from pathogait.api.schemas.responses import SweepOut
+from pathogait.api.schemas.sweep import SweepOut
 from pathogait.api.services import dispatch as runs
 
 router = APIRouter(tags=["simulation"])

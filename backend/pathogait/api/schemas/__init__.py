@@ -1,1 +1,1 @@
-"""Request and response bodies, one module per direction."""
+"""Request bodies (``requests``) and response bodies, one module per part of the API."""

@@ -16,7 +16,8 @@ from starlette.concurrency import run_in_threadpool
 from pathogait.analysis import fit, sweep
 from pathogait.analysis.request import AnalysisRequest
 from pathogait.api.lean import Answer, answer, encode
-from pathogait.api.schemas.responses import TIMEOUT, SimulateOut
+from pathogait.api.schemas.base import TIMEOUT
+from pathogait.api.schemas.simulate import SimulateOut
 from pathogait.api.services import worker as jobs
 from pathogait.api.services.cache import ResultCache
 from pathogait.api.services.pool import CallTimeout, WorkerPool
