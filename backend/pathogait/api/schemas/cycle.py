@@ -5,18 +5,15 @@ from __future__ import annotations
 from pydantic import Field, create_model
 
 from pathogait.api.schemas.base import StrictOut
+from pathogait.clinical.cycle import ANGLES, MOMENTS
 from pathogait.clinical.phases import RANCHO_PHASES
 
+#: The six clinical curves of a leg as fields (clinical.cycle's names; angles in deg, moments in N m).
+CURVE_FIELDS = {key: (list[float], ...) for key in ANGLES + MOMENTS}
 
-class CurvesOut(StrictOut):
-    """The six clinical curves of a leg, 101 samples over 0..100 % of its cycle."""
-
-    hip_flexion_deg: list[float]
-    knee_flexion_deg: list[float]
-    ankle_dorsiflexion_deg: list[float]
-    hip_moment_nm: list[float]
-    knee_moment_nm: list[float]
-    ankle_moment_nm: list[float]
+CurvesOut = create_model(
+    "CurvesOut", __base__=StrictOut, __doc__="The six clinical curves of a leg, 101 samples over 0..100 % of its cycle.",
+    **CURVE_FIELDS)
 
 
 class LegCurvesOut(CurvesOut):

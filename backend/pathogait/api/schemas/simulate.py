@@ -5,11 +5,11 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, create_model
 
 from pathogait.api.schemas.base import STATUSES, StrictOut
 from pathogait.api.schemas.comparison import ComparisonOut
-from pathogait.api.schemas.cycle import CycleOut, JointEffortOut, PhasesOut, SpatiotemporalOut
+from pathogait.api.schemas.cycle import CURVE_FIELDS, CycleOut, JointEffortOut, PhasesOut, SpatiotemporalOut
 from pathogait.api.schemas.inputs import GaitOut, InputOut, ModifierOut
 from pathogait.api.schemas.references import ReferenceCurvesOut
 from pathogait.api.schemas.sweep import SweepPointOut
@@ -85,20 +85,11 @@ class GroundReactionOut(StrictOut):
     tangential_n: list[float]
 
 
-class TimelineOut(StrictOut):
-    """A walk that did not keep walking, up to its end: the plotted leg's curves and the stick figure."""
-
-    time_s: list[float]
-    step: list[int]
-    stance_side: list[str]
-    hip_flexion_deg: list[float]
-    knee_flexion_deg: list[float]
-    ankle_dorsiflexion_deg: list[float]
-    hip_moment_nm: list[float]
-    knee_moment_nm: list[float]
-    ankle_moment_nm: list[float]
-    points: dict[str, PointPathOut]
-    failure_time_s: float
+TimelineOut = create_model(
+    "TimelineOut", __base__=StrictOut,
+    __doc__="A walk that did not keep walking, up to its end: the plotted leg's curves and the stick figure.",
+    time_s=(list[float], ...), step=(list[int], ...), stance_side=(list[str], ...), **CURVE_FIELDS,
+    points=(dict[str, PointPathOut], ...), failure_time_s=(float, ...))
 
 
 class SimulateOut(StrictOut):
