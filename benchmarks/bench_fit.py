@@ -5,7 +5,7 @@
 Starts `pathogait serve` on a free loopback port, fits one stored adult's curves (the example file of
 "Add measured gait") and, with --polio P, the model's own poliomyelitis P % cycle; each is posted twice, the
 second time every analysis is a cache hit. Prints the command, then per case: seconds cold and cached,
-analyses simulated, the closest preset and its severity. Bounded: one request per phase, each at most 600 s.
+analyses simulated, the closest preset and its severity; then each case's whole ranking. Bounded: one request per phase, each at most 600 s.
 """
 
 from __future__ import annotations
@@ -66,7 +66,17 @@ def main(argv: list[str] | None = None) -> int:
         analyses = sum(r["evaluated"] for r in answer["ranking"])
         print(f"{name:22s} {cold:7.2f} {warm:8.2f} {analyses:8d}  {first['preset']} {first['severity_pct']} % "
               f"({first['distance_deg']:.3f}°), ties: {', '.join(answer['ties']) or 'none'}")
+    for name, _, _, answer in results:
+        print(f"{name} ranking (tie_deg {answer['tie_deg']:.2f}°): " + "; ".join(_row(r) for r in answer["ranking"]))
     return 0
+
+
+def _row(row: dict) -> str:
+    """A ranking row: preset, its closest severity and its distance (or why it has none)."""
+    if row["distance_deg"] is None:
+        return f"{row['preset']} does not walk"
+    severity = "" if row["severity_pct"] is None else f" {row['severity_pct']:.2f} %"
+    return f"{row['preset']}{severity} {row['distance_deg']:.3f}°"
 
 
 if __name__ == "__main__":
