@@ -97,11 +97,9 @@ export function renderCyclePlots(result, state, labels, normalCycle = null, note
     const title = plotTitle(spec, state);
     $(`title-${spec.id}`).textContent = title;
     const data = [...referenceTraces(spec, result), ...modelTraces(spec, result, state, labels, normalCycle)];
-    const annotations = [...deco.annotations];
-    if (note) annotations.push(noteAnnotation(note));
-    const layout = cycleLayout(spec.yTitle, { shapes: deco.shapes, annotations });
+    const layout = cycleLayout(spec.yTitle, { shapes: deco.shapes, annotations: note ? [noteAnnotation(note)] : [] });
     for (const d of decorators) d.decorate?.(spec, data, layout, state);
-    return draw($(`plot-${spec.id}`), data, layout, { lazy: true });
+    return draw($(`plot-${spec.id}`), data, layout, { lazy: true, labels: deco.labels });
   });
   return Promise.all(jobs);
 }

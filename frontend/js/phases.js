@@ -26,9 +26,9 @@ function vline(x, style) {
 }
 
 /**
- * Shapes and annotations of one cycle plot: alternate phases shaded, a label over each phase, and the
- * toe-off (stance/swing boundary) of the reference (human standard), of the model's normal gait and of the
- * pathological gait.
+ * Shapes and labels of one cycle plot: alternate phases shaded, a label over each phase, and the toe-off
+ * (stance/swing boundary) of the reference (human standard), of the model's normal gait and of the
+ * pathological gait. The labels are Plotly annotations, drawn by plot-labels.js.
  */
 export function phaseDecorations(phases, toeOffs) {
   // every other phase shaded, as one shape (one per phase costs Plotly more on each redraw)
@@ -37,7 +37,7 @@ export function phaseDecorations(phases, toeOffs) {
     fillcolor: "rgba(0, 0, 0, 0.055)", line: { width: 0 }, name: "phase-shading" }];
   // A phase too short for its label (IC, ~2 %) is labelled just left of its start, in the margin; every
   // other label sits one row higher, so that neighbours never run together on a narrow plot.
-  const annotations = phases.map((p, i) => {
+  const labels = phases.map((p, i) => {
     const narrow = p.end_pct - p.start_pct < 4;
     return {
       xref: "x", yref: "paper", x: narrow ? p.start_pct : (p.start_pct + p.end_pct) / 2, y: 1,
@@ -53,11 +53,11 @@ export function phaseDecorations(phases, toeOffs) {
   ].filter((b) => Number.isFinite(b.x));
   for (const [i, b] of boundaries.entries()) {
     shapes.push(vline(b.x, b.style));
-    annotations.push({
+    labels.push({
       xref: "x", yref: "paper", x: b.x, y: 0.02 + 0.09 * i, xanchor: "left", yanchor: "bottom",
       showarrow: false, text: b.label, font: { size: plotFontSize() - 3, color: b.style.color },
       bgcolor: "rgba(255, 255, 255, 0.75)", name: "toe-off-label",
     });
   }
-  return { shapes, annotations };
+  return { shapes, labels };
 }

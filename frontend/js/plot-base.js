@@ -1,6 +1,7 @@
 // Plotly plumbing shared by every plot: the common layout, the grey mean ± SD band, drawing and PNG export.
 
 import { STYLE, phaseRowPx, plotFontSize } from "./palette.js";
+import { labelsOf, setLabels } from "./plot-labels.js";
 
 /** No mode bar: the page has one PNG path (the PNG button: title and legend included), nothing goes to a
  * cloud, and no toolbar buttons crowd the keyboard order. Drag to zoom, double-click to reset. */
@@ -57,7 +58,7 @@ export function noteAnnotation(text) {
 }
 
 const drawnFigures = new WeakMap(); // plot node → JSON of the figure it shows
-const pending = new Map(); // plot node out of sight → {data, layout, figure, resolves} to draw when seen
+const pending = new Map(); // plot node out of sight → {data, layout, labels, figure, resolves} to draw when seen
 const inView = new WeakMap(); // plot node → whether it intersects the window (as last reported)
 const inViewDraws = new Set(); // the draws started in view, until they are done
 let draining = false;
@@ -76,16 +77,17 @@ function settle(node, drawn) {
   pending.delete(node);
 }
 
-function drawNow(node, data, layout, figure) {
+function drawNow(node, data, layout, labels, figure) {
   drawnFigures.set(node, figure);
   const drawn = window.Plotly.react(node, data, layout, PLOT_CONFIG);
+  if (labels) setLabels(node, labels, layout);
   settle(node, drawn);
   return drawn;
 }
 
 function drawPending(node) {
-  const { data, layout, figure } = pending.get(node);
-  drawNow(node, data, layout, figure);
+  const { data, layout, labels, figure } = pending.get(node);
+  drawNow(node, data, layout, labels, figure);
 }
 
 /** The plots out of sight, one per task after the next paint (so that the plots in view show first), or
@@ -116,23 +118,25 @@ function drainLater() {
  * a quarter of a new figure's cost even when nothing changed (benchmarks/bench_page.py; docs/speed.md).
  * `lazy`: a plot out of the window is drawn when it comes into view or after the plots in view have been
  * painted, whichever is first (a newer figure for it replaces the one waiting); the promise resolves then.
+ * `labels`: annotations drawn over the plot by plot-labels.js instead of by Plotly (a cycle plot's phases).
  */
-export function draw(node, data, layout, { lazy = false } = {}) {
-  const figure = JSON.stringify([data, layout]);
+export function draw(node, data, layout, { lazy = false, labels = null } = {}) {
+  const figure = JSON.stringify([data, layout, labels]);
   if (drawnFigures.get(node) === figure && node.classList.contains("js-plotly-plot")) {
     settle(node, node);
     return Promise.resolve(node);
   }
   if (lazy && !inView.has(node)) seen.observe(node); // unknown until the observer reports: drawn now
   if (!lazy || inView.get(node) !== false) {
-    const drawn = drawNow(node, data, layout, figure);
+    const drawn = drawNow(node, data, layout, labels, figure);
     inViewDraws.add(drawn);
     const done = () => inViewDraws.delete(drawn);
     drawn.then(done, done);
     return drawn;
   }
   return new Promise((resolve) => {
-    pending.set(node, { data, layout, figure, resolves: [...(pending.get(node)?.resolves || []), resolve] });
+    pending.set(node, { data, layout, labels, figure,
+      resolves: [...(pending.get(node)?.resolves || []), resolve] });
     drainLater();
   });
 }
@@ -146,12 +150,14 @@ export function resizeAll() {
 }
 
 /**
- * The plot as a PNG data URL, with a title and a legend so the file stands on its own.
+ * The plot as a PNG data URL, with a title, a legend and its labels (plot-labels.js) so the file stands on its
+ * own.
  * @param {HTMLElement} node  a drawn plot
  */
 export function plotPNG(node, title) {
   const layout = {
     ...node.layout,
+    annotations: [...(node.layout.annotations || []), ...labelsOf(node)],
     title: { text: title, x: 0.02, font: { size: 14 } },
     showlegend: true,
     legend: { orientation: "h", y: -0.25, font: { size: 10 } },

@@ -59,6 +59,6 @@ export function renderTimelinePlots(result, state, labels) {
     layout.xaxis = { ...layout.xaxis, title: { text: "time since the walk began (s)" }, range: [0, end * 1.02],
       dtick: null };
     layout.yaxis = { ...layout.yaxis, range };
-    return draw($(`plot-${spec.id}`), data, layout, { lazy: true });
+    return draw($(`plot-${spec.id}`), data, layout, { lazy: true, labels: [] }); // no phases on a time axis
   }));
 }

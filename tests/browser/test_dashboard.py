@@ -47,8 +47,11 @@ def traces(page, plot_id: str) -> list[dict]:
 
 
 def annotations(page, plot_id: str) -> list[dict]:
-    return page.evaluate("id => (document.getElementById(id).layout.annotations || []).map(a => ({name: a.name, "
-                         "text: a.text}))", plot_id)
+    """The text on a plot: Plotly's annotations, then the labels drawn over it (plot-labels.js)."""
+    return page.evaluate("""id => { const node = document.getElementById(id);
+        return [...(node.layout.annotations || []).map(a => ({name: a.name, text: a.text})),
+            ...[...node.querySelectorAll('.plot-label')].map(e => ({name: e.dataset.name, text: e.textContent}))]; }""",
+                         plot_id)
 
 
 def plotted(page) -> str:
@@ -86,14 +89,76 @@ def test_page_loads_and_draws_the_angle_plots(page, server, screenshots):
         assert labels == list(PHASES), (pid, labels)
         toe_off = [a["text"] for a in annotations(page, pid) if a["name"] == "toe-off-label"]
         assert {"TO human", "TO model"} <= set(toe_off), (pid, toe_off)
-    for phase in PHASES:  # drawn as text in the SVG
-        assert page.locator(f"#plot-angle-knee .annotation-text:text-is('{phase}')").count() == 1
+    for phase in PHASES:  # drawn as text over the plot
+        assert page.locator(f"#plot-angle-knee .plot-label:visible:text-is('{phase}')").count() == 1
     legend = page.inner_text("#legend")
     assert "n = 42" in legend and "Model, normal gait" in legend
     assert "GPS" in page.inner_text("#summary-scores")
     assert page.locator("#plot-heatmap .hm").count() + page.locator("#plot-heatmap .heatmaplayer").count() > 0
     page.screenshot(path=screenshots / "main-normal.png", full_page=True)
     page.locator("#summary").screenshot(path=screenshots / "summary-normal.png")
+
+
+def label_misplacements(page, plot_id: str) -> list:
+    """The labels over a cycle plot that are not where Plotly's own axis puts their x (± 1.5 px) or that are
+    shown outside the axis' range: each phase's name centred over it (right of its start if the phase is
+    shorter than 4 %), its bottom on the plot's top edge or one row higher, and each toe-off label starting
+    at its toe-off line (the result's toe-off percentages); [] if every label is placed so."""
+    return page.evaluate("""id => {
+        const node = document.getElementById(id), ax = node._fullLayout.xaxis, size = node._fullLayout._size;
+        const box = node.getBoundingClientRect(), state = window.pathogait.state, result = window.pathogait.result;
+        const toX = x => box.left + size.l + ax.l2p(x);
+        const [lo, hi] = ax.range, inRange = x => x >= lo && x <= hi;
+        const phases = (state.phases === 'model' && result.phases.model) || result.phases.standard;
+        const toeOff = {'TO human': result.phases.human_toe_off_pct,
+            'TO model': result.cycle.normal[state.side].toe_off_pct,
+            'TO patho': result.cycle.legs[state.side].toe_off_pct};
+        const wrong = [];
+        for (const e of node.querySelectorAll('.plot-label')) {
+            const r = e.getBoundingClientRect(), text = e.textContent;  // the label's box, as Plotly anchors it
+            const i = phases.findIndex(p => p.name === text);
+            const p = phases[i];
+            const narrow = p && p.end_pct - p.start_pct < 4;
+            const x = p ? (narrow ? p.start_pct : (p.start_pct + p.end_pct) / 2) : toeOff[text];
+            const shown = r.width > 0;
+            if (shown !== inRange(x)) { wrong.push([text, 'shown', shown, x]); continue; }
+            if (!shown) continue;
+            const at = p ? (narrow ? r.right : r.left + r.width / 2) : r.left;
+            if (Math.abs(at - toX(x)) > 1.5) wrong.push([text, 'x', at, toX(x)]);
+            const row = i % 2 ? Math.ceil(1.4 * parseFloat(getComputedStyle(e).fontSize)) : 0;  // palette.phaseRowPx
+            if (p && Math.abs(r.bottom - (box.top + size.t - row)) > 1.5) wrong.push([text, 'y', r.bottom, size.t]);
+        }
+        return wrong;
+    }""", plot_id)
+
+
+def test_phase_labels_follow_the_result_and_the_zoom(page, server):
+    """The phase and toe-off labels (drawn over the plots, not by Plotly) are the result's, where Plotly's axis
+    puts them, after a severity change (the pathological toe-off moves), with the model's phase timing, after
+    a zoom of the x axis (those off its range hidden, as Plotly hides annotations) and once it is undone."""
+    open_dashboard(page, server, "preset=poliomyelitis&severity=30&steps=10")
+    toe_off = "window.pathogait.result.cycle.legs[window.pathogait.state.side].toe_off_pct"
+    first = page.evaluate(toe_off)
+    release_slider(page, 70)
+    wait_rendered(page, 2)
+    assert abs(page.evaluate(toe_off) - first) > 1  # 50.4 and 54.5 % today
+    for pid in ANGLE_PLOTS + MOMENT_PLOTS:
+        page.locator(f"#{pid}").scroll_into_view_if_needed()
+        page.wait_for_timeout(200)  # the plots out of the window are drawn once in view
+        assert [a["text"] for a in annotations(page, pid) if a["name"] == "phase-label"] == list(PHASES), pid
+        assert label_misplacements(page, pid) == [], pid
+    page.select_option("#phases", "model")
+    page.wait_for_timeout(300)
+    model = page.evaluate("window.pathogait.result.phases.model.map(p => p.start_pct)")
+    assert model != page.evaluate("window.pathogait.result.phases.standard.map(p => p.start_pct)")
+    assert label_misplacements(page, "plot-angle-knee") == []
+    page.evaluate("Plotly.relayout('plot-angle-knee', {'xaxis.range': [30, 95]})")
+    assert label_misplacements(page, "plot-angle-knee") == []
+    assert page.locator("#plot-angle-knee .plot-label:visible").count() < len(PHASES) + 3
+    page.evaluate("Plotly.relayout('plot-angle-knee', {'xaxis.range': [0, 100]})")
+    assert page.locator("#plot-angle-knee .plot-label:visible").count() == len(PHASES) + 3
+    assert label_misplacements(page, "plot-angle-knee") == []
+    assert page.errors == [], page.errors
 
 
 def test_changing_preset_and_severity_resimulates(page, server, screenshots, timing_log):

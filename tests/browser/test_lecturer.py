@@ -12,7 +12,7 @@ import math
 
 import pytest
 
-from test_dashboard import SIM_WAIT_MS, open_dashboard, page_state, traces, wait_rendered
+from test_dashboard import PHASES, SIM_WAIT_MS, open_dashboard, page_state, traces, wait_rendered
 
 pytestmark = pytest.mark.browser
 
@@ -151,7 +151,8 @@ def test_no_cloud_no_logo_and_one_png_path_with_title_and_legend(page, server):
     assert "Plotly Cloud" not in page.content() and "Share chart" not in page.content()
     page.evaluate("""() => { const real = window.Plotly.toImage; window.imagesMade = [];
         window.Plotly.toImage = (fig, opts) => { window.imagesMade.push(JSON.parse(JSON.stringify(
-            {title: fig.layout.title, showlegend: fig.layout.showlegend, names: fig.data.map(t => t.name)})));
+            {title: fig.layout.title, showlegend: fig.layout.showlegend, names: fig.data.map(t => t.name),
+             labels: (fig.layout.annotations || []).map(a => a.text)})));
             return real(fig, opts); }; }""")
     card = page.locator(".plot-card", has=page.locator("#plot-angle-knee"))
     with page.expect_download() as info:
@@ -161,6 +162,7 @@ def test_no_cloud_no_logo_and_one_png_path_with_title_and_legend(page, server):
     assert len(made) == 1 and made[0]["showlegend"] is True
     assert made[0]["title"]["text"].startswith("Knee flexion — Model, Myelodysplasia 50 %")
     assert "Model, normal gait" in made[0]["names"]
+    assert made[0]["labels"] == [*PHASES, "TO human", "TO model", "TO patho"]  # the labels drawn over the plot
     assert page.errors == [], page.errors
 
 
@@ -240,7 +242,7 @@ def test_layout_holds_at_each_width(page, server, screenshots, width, projector)
                            ".map(p => p.getBoundingClientRect().width)")
     assert widths and min(widths) >= min(0.6 * width, 250), widths
     for pid in ("plot-angle-knee", "plot-moment-hip"):
-        labels = text_boxes(page, f"#{pid} .annotation-text")
+        labels = text_boxes(page, f"#{pid} .plot-label")
         phases = [b for b in labels if b["t"] in ("IC", "LR", "MSt", "TSt", "PSw", "ISw", "MSw", "TSw")]
         assert len(phases) == 8, phases
         clash = [(a["t"], b["t"]) for i, a in enumerate(phases) for b in phases[i + 1:] if boxes_overlap(a, b)]

@@ -69,8 +69,8 @@ def test_default_page_inputs_are_the_api_defaults_and_ranges(page, server, meta)
     # the Rancho phases drawn (human timing) are the API's, labelled and named
     drawn = [a for a in annotations(page, "plot-angle-knee") if a["name"] == "phase-label"]
     assert [a["text"] for a in drawn] == [p["name"] for p in meta["phases"]]
-    hover = page.evaluate("""() => document.getElementById('plot-angle-knee').layout.annotations
-        .filter(a => a.name === 'phase-label').map(a => a.hovertext)""")
+    hover = page.evaluate("""() => [...document.querySelectorAll('#plot-angle-knee .plot-label')]
+        .filter(e => e.dataset.name === 'phase-label').map(e => e.title)""")
     assert hover == [p["long_name"] for p in meta["phases"]]
     assert page.errors == [], page.errors
 
