@@ -2,7 +2,7 @@
 
 import { meta } from "./meta.js";
 import { DIVERGING, plotFontSize } from "./palette.js";
-import { draw, noteAnnotation } from "./plot-base.js";
+import { TICK_LABELS, draw, noteAnnotation } from "./plot-base.js";
 
 const phaseNames = () => meta.phases.map((p) => p.name);
 
@@ -25,8 +25,8 @@ export function renderHeatmap(node, comparison, unit, { lazy = false } = {}) {
   const layout = {
     margin: { l: 64, r: 20, t: 16, b: 40 },
     font: { family: "system-ui, sans-serif", size },
-    xaxis: { side: "bottom", tickvals: phases, ticktext: phases, fixedrange: true },
-    yaxis: { autorange: "reversed", fixedrange: true },
+    xaxis: { side: "bottom", tickvals: phases, ticktext: phases, fixedrange: true, ...TICK_LABELS },
+    yaxis: { autorange: "reversed", fixedrange: true, ...TICK_LABELS },
     paper_bgcolor: "#FFFFFF",
     annotations: [],
   };

@@ -13,15 +13,21 @@ export const PLOT_CONFIG = {
   responsive: true,
 };
 
+/** Tick labels drawn whole wherever they fall: the margins hold them, and Plotly's default ("hide past div")
+ * measures every label against the plot's edges on each redraw (0.83–0.91 of a cycle plot's redraw without it,
+ * docs/speed.md). */
+export const TICK_LABELS = { ticklabeloverflow: "allow" };
+
 /** Layout of a plot over the gait cycle (0–100 %). */
 export function cycleLayout(yTitle, extra = {}) {
   const size = plotFontSize();
   return {
-    margin: { l: 58, r: 12, t: 26 + phaseRowPx(), b: 44 }, // two rows of phase labels above the plot
+    // two rows of phase labels above the plot; on the right, half of the last x tick label ("100", ~1.7 em)
+    margin: { l: 58, r: Math.ceil(size), t: 26 + phaseRowPx(), b: 44 },
     font: { family: "system-ui, -apple-system, 'Segoe UI', Roboto, sans-serif", size, color: "#222222" },
     xaxis: { title: { text: "% gait cycle" }, range: [0, 100], dtick: 20, zeroline: false, fixedrange: false,
-      showgrid: true, gridcolor: "#E6E6E6" },
-    yaxis: { title: { text: yTitle }, zeroline: true, zerolinecolor: "#BBBBBB", gridcolor: "#E6E6E6" },
+      showgrid: true, gridcolor: "#E6E6E6", ...TICK_LABELS },
+    yaxis: { title: { text: yTitle }, zeroline: true, zerolinecolor: "#BBBBBB", gridcolor: "#E6E6E6", ...TICK_LABELS },
     showlegend: false,
     hovermode: "x unified",
     plot_bgcolor: "#FFFFFF",

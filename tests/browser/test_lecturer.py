@@ -247,6 +247,11 @@ def test_layout_holds_at_each_width(page, server, screenshots, width, projector)
         assert len(phases) == 8, phases
         clash = [(a["t"], b["t"]) for i, a in enumerate(phases) for b in phases[i + 1:] if boxes_overlap(a, b)]
         assert clash == [], (pid, clash)
+        ticks = text_boxes(page, f"#{pid} .xtick text, #{pid} .ytick text")
+        box = page.locator(f"#{pid}").bounding_box()
+        assert "100" in [t["t"] for t in ticks], (pid, ticks)  # the x axis' last label is drawn, and whole:
+        cut = [t for t in ticks if t["x"] < box["x"] - 0.5 or t["x"] + t["w"] > box["x"] + box["width"] + 0.5]
+        assert cut == [], (pid, cut)
     cells = text_boxes(page, "#plot-heatmap .heatmap-label text, #plot-heatmap text.heatmap-label")
     if width == 1440 and not projector:
         assert len(cells) == 24, cells  # 3 joints × 8 phases where there is room for them
