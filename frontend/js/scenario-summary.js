@@ -41,12 +41,17 @@ export function renderComparison(live, pins, measured, heatUnit) {
   if (node.hidden) return Promise.resolve();
   fill($("side-by-side-table"), table("Scenarios side by side (the plotted leg of each)",
     ["Measure", ...columns.map((c) => c.name)], summaryRows(columns)));
-  const maps = columns.map((c, i) => {
+  // one card per column, kept from one redraw to the next: a heat map whose figure is unchanged (a pin's, when
+  // the live scenario changes) is then not drawn again (plot-base.draw)
+  const holder = $("side-by-side-heatmaps");
+  while (holder.children.length > columns.length) holder.lastElementChild.remove();
+  return Promise.all(columns.map((c, i) => {
     const id = `heat-scenario-${i}`;
-    return { id, c, figure: el("figure", { class: "card heat-scenario" },
-      el("figcaption", {}, el("h4", { id: `title-${id}` }, `${c.name}: deviation per Rancho phase`)),
-      el("div", { id, class: "plot plot-heatmap", role: "group", "aria-labelledby": `title-${id}` })) };
-  });
-  fill($("side-by-side-heatmaps"), maps.map((m) => m.figure));
-  return Promise.all(maps.map((m) => renderHeatmap($(m.id), m.c.comparison?.reference, heatUnit)));
+    if (!$(id)) {
+      holder.append(el("figure", { class: "card heat-scenario" }, el("figcaption", {}, el("h4", { id: `title-${id}` })),
+        el("div", { id, class: "plot plot-heatmap", role: "group", "aria-labelledby": `title-${id}` })));
+    }
+    $(`title-${id}`).textContent = `${c.name}: deviation per Rancho phase`;
+    return renderHeatmap($(id), c.comparison?.reference, heatUnit);
+  }));
 }

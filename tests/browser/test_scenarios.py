@@ -17,7 +17,7 @@ from urllib.parse import parse_qs, urlsplit
 
 import pytest
 
-from test_dashboard import ANGLE_PLOTS, MOMENT_PLOTS, SIM_WAIT_MS, open_dashboard, traces, wait_rendered
+from test_dashboard import ANGLE_PLOTS, MOMENT_PLOTS, SIM_WAIT_MS, open_dashboard, release_slider, traces, wait_rendered
 
 pytestmark = pytest.mark.browser
 
@@ -114,6 +114,32 @@ def test_pinned_scenarios_overlay_every_plot_and_round_trip_through_the_url(page
     page.click("#pin-list li:first-child button:has-text('Remove')")
     pins_ready(page, 1)
     assert len(parse_qs(urlsplit(page.url).query)["pin"]) == 1
+    assert page.errors == [], page.errors
+
+
+def test_a_pins_heat_map_is_not_redrawn_when_only_the_live_scenario_changes(page, server):
+    """A severity change redraws the live scenario's heat maps (its own and its column side by side) with the new
+    result, and leaves the pinned scenario's heat map as it was drawn (the same node, no Plotly call)."""
+    open_dashboard(page, server, POLIO)
+    page.click("#pin")
+    pins_ready(page, 1)
+    page.wait_for_function("document.getElementById('heat-scenario-1')?.data?.[0]?.z", timeout=SIM_WAIT_MS)
+    page.wait_for_timeout(500)  # the plots out of the window are drawn after those in it
+    page.evaluate("""() => { const react = window.Plotly.react; window.drawn = [];
+        window.Plotly.react = (gd, ...rest) => { window.drawn.push(gd.id); return react(gd, ...rest); };
+        document.getElementById('heat-scenario-1').dataset.kept = 'yes'; }""")
+    z = "id => JSON.stringify(document.getElementById(id).data[0].z)"
+    before = {i: page.evaluate(z, i) for i in ("heat-scenario-0", "heat-scenario-1")}
+    renders = int(page.get_attribute("body", "data-renders"))
+    release_slider(page, 70)
+    wait_rendered(page, renders + 1)
+    page.wait_for_timeout(300)  # the heat maps out of the window are drawn after those in it
+    drawn = page.evaluate("window.drawn")
+    assert {"plot-heatmap", "heat-scenario-0"} <= set(drawn) and "heat-scenario-1" not in drawn, drawn
+    assert page.evaluate(z, "heat-scenario-0") != before["heat-scenario-0"]
+    assert page.evaluate(z, "heat-scenario-1") == before["heat-scenario-1"]
+    assert page.get_attribute("#heat-scenario-1", "data-kept") == "yes"
+    assert page.locator("#side-by-side-heatmaps .plot-heatmap").count() == 2
     assert page.errors == [], page.errors
 
 
