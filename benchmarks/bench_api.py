@@ -100,7 +100,7 @@ GOAL_MS = {"normal": 15.0}  # uncached p50 goals of issue 12; every other preset
 GOAL_DEFAULT_MS = 50.0
 
 
-def _bodies(preset: str, severity: float, max_steps: int):
+def bodies(preset: str, severity: float, max_steps: int):
     """(uncached body of request i, cached body) for one preset and severity."""
     base = {"max_steps": max_steps}
     if preset == "normal":
@@ -140,10 +140,10 @@ def main(argv: list[str] | None = None) -> int:
         asyncio.run(phase(url, max(args.workers, args.clients), min(args.seconds, 3.0),
                           lambda i: {"max_steps": args.max_steps, "gait": {"speed": 1.2 + i * 1e-6}}))
         for preset, severity in cases:
-            httpx.post(url + "/api/simulate", json=_bodies(preset, severity, args.max_steps)[1], timeout=600)
+            httpx.post(url + "/api/simulate", json=bodies(preset, severity, args.max_steps)[1], timeout=600)
         rows = []
         for preset, severity in cases:
-            uncached_body, cached_body = _bodies(preset, severity, args.max_steps)
+            uncached_body, cached_body = bodies(preset, severity, args.max_steps)
             uncached = asyncio.run(phase(url, args.clients, args.seconds, uncached_body))
             httpx.post(url + "/api/simulate", json=cached_body, timeout=600)  # warm the cache
             cached = asyncio.run(phase(url, args.clients, args.seconds, lambda i, body=cached_body: body))

@@ -16,12 +16,15 @@ each request new: its severity moved by 1e-6 %), so the difference is the server
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import shlex
 import signal
 import statistics
+import subprocess
 import sys
 import time
+from pathlib import Path
 
 import httpx
 
@@ -29,6 +32,7 @@ import pathogait.analysis.analyse as analyse_module
 from pathogait.analysis.request import AnalysisRequest
 from pathogait.analysis.sweep import summarise
 from pathogait.api.lean import answer
+from pathogait.engine.options import SimulationOptions
 
 PARTS = {"simulation": ("simulate",), "cycles": ("both_legs", "normal_cycles"), "comparisons": ("_comparisons",)}
 
@@ -83,37 +87,176 @@ def in_process(request: AnalysisRequest, repeats: int, methods=("bdf", "rk45")) 
     return out
 
 
-def through_api(body_of, repeats: int) -> float:
-    """Median ms of POST /api/simulate on a fresh local server (2 workers), each request new, over one
-    kept-alive connection (as a browser's; a new httpx client per request adds its own set-up, ~20 ms)."""
-    sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent))
-    from bench_api import start_server
+# --- --api: one request's timeline through an instrumented server -------------------------------------------------
+# Every point is time.perf_counter(), a clock shared by the processes of one machine, so the client's, the
+# server's and the worker's points fall on one axis.
+_EVENTS: list[tuple[str, float]] = []  # the server process' points of the request in progress
+#: The parts of the worker's job stamped where they start and end (names in pathogait.analysis.analyse, then
+#: in pathogait.api.lean).
+WORKER_PARTS = {"normal_walk": "normal walk", "simulate": "pathological walk", "normal_cycles": "normal cycles",
+                "both_legs": "cycles", "effort": "effort", "_comparisons": "comparisons",
+                "stick_figure": "stick figure", "ground_reaction": "ground reaction",
+                "failure_timeline": "failure timeline", "spatiotemporal": "spatiotemporal"}
+ANSWER_PARTS = {"lean_body": "lean body (round, JSON)", "gzipped": "lean body gzipped"}
 
-    process, url = start_server(2)
+
+def _stamped(label: str, func, events: list):
+    def wrapper(*args, **kwargs):
+        events.append((label + " starts", time.perf_counter()))
+        try:
+            return func(*args, **kwargs)
+        finally:
+            events.append((label + " done", time.perf_counter()))
+
+    return wrapper
+
+
+_WORKER_EVENTS: list[tuple[str, float]] = []  # a worker's points of its call in progress
+
+
+def timed_answer(request: AnalysisRequest, data_dir):
+    """The worker's job (pathogait.api.services.worker.simulate_answer) with its parts stamped: (points, answer)."""
+    from pathogait.api import lean
+    from pathogait.api.services import worker
+
+    events = _WORKER_EVENTS
+    if not events and not getattr(analyse_module, "_stamped", False):  # the first call patches this worker
+        for module, parts in ((analyse_module, WORKER_PARTS), (lean, ANSWER_PARTS)):
+            for name, label in parts.items():
+                setattr(module, name, _stamped("worker: " + label, getattr(module, name), events))
+        worker.answer = _stamped("worker: answer", worker.answer, events)
+        analyse_module._stamped = True
+    events.clear()
+    events.append(("worker starts the job", time.perf_counter()))
+    out = worker.simulate_answer(request, data_dir)
+    events.append(("worker returns the job", time.perf_counter()))
+    return list(events), out
+
+
+def serve_timed(port: int) -> None:
+    """`pathogait serve` (2 workers) with the request's points stamped; GET /timeline gives the last request's."""
+    import json
+    from multiprocessing.connection import Connection
+
+    import uvicorn
+
+    from pathogait.api.app import create_app
+    from pathogait.api.routes import simulate as route
+    from pathogait.api.schemas.requests import SimulateIn
+    from pathogait.api.services import dispatch, pool, worker
+    from pathogait.api.settings import Settings
+
+    def point(label):
+        _EVENTS.append((label, time.perf_counter()))
+
+    def after(label, func):
+        def wrapper(*args, **kwargs):
+            out = func(*args, **kwargs)
+            point(label)
+            return out
+        return wrapper
+
+    to_core = SimulateIn.to_core
+    SimulateIn.to_core = lambda self: (point("route starts (body read, validated)"), to_core(self))[1]
+    route.runs.cache_key = after("cache key made", dispatch.cache_key)
+    check = dispatch.check_reference
+
+    async def check_reference(*args):
+        point("reference check starts")
+        await check(*args)
+        point("reference checked")
+
+    dispatch.check_reference = check_reference
+    run = pool.WorkerPool.run
+
+    async def pool_run(self, func, *args, **kwargs):
+        if func is not worker.simulate_answer:
+            return await run(self, func, *args, **kwargs)
+        point("pool.run called")
+        events, out = await run(self, timed_answer, *args, **kwargs)
+        point("pool.run returns")
+        _EVENTS.extend(events)
+        return out
+
+    pool.WorkerPool.run = pool_run
+    send, recv = Connection.send, Connection.recv
+    Connection.send = lambda self, obj: (point("pickling the call"), send(self, obj), point("call sent"))[1]
+    Connection.recv = lambda self: (out := recv(self), point("reply received and unpickled"))[0]
+    app = create_app(Settings(workers=2), warm_up=True)
+
+    async def timed(scope, receive, sent):
+        if scope["type"] == "http" and scope["path"] == "/timeline":
+            body = json.dumps(_EVENTS).encode()
+            await sent({"type": "http.response.start", "status": 200, "headers": [(b"content-type", b"application/json")]})
+            return await sent({"type": "http.response.body", "body": body})
+        if scope["type"] == "http" and scope["path"] == "/api/simulate":
+            _EVENTS.clear()
+            point("app called (HTTP parsed)")
+
+            async def stamped(message):
+                if message["type"] == "http.response.start":
+                    point("response starts")
+                await sent(message)
+                if message["type"] == "http.response.body" and not message.get("more_body"):
+                    point("response sent")
+
+            return await app(scope, receive, stamped)
+        await app(scope, receive, sent)
+
+    uvicorn.run(timed, host="127.0.0.1", port=port, log_level="warning")
+
+
+def timeline(body_of, repeats: int) -> list[tuple[str, float, float]]:
+    """One request's points through the instrumented server, each request new, over one kept-alive connection
+    (as a browser's): per point, its label, the median ms since the client sent the request and the median ms
+    since the point before (the points in time order)."""
+    from bench_api import _free_port
+
+    port = _free_port()
+    process = subprocess.Popen([sys.executable, __file__, "--serve-timed", str(port)])
+    runs = []
     try:
-        with httpx.Client(base_url=url, timeout=600) as client:
-            for i in range(4):  # load both workers' kernels and caches
-                client.post("/api/simulate", json=body_of(-1 - i))
-            times = []
-            for i in range(repeats):
-                t = time.perf_counter()
+        with httpx.Client(base_url=f"http://127.0.0.1:{port}", timeout=600) as client:
+            for _ in range(600):
+                with contextlib.suppress(httpx.TransportError):
+                    if client.get("/api/health").json()["status"] == "ok":
+                        break
+                time.sleep(0.2)
+            for i in range(repeats + 4):  # the first four load both workers' kernels and caches
+                began = time.perf_counter()
                 client.post("/api/simulate", json=body_of(i)).raise_for_status()
-                times.append(1000 * (time.perf_counter() - t))
+                ended = time.perf_counter()
+                events = [("client sends", began), *client.get("/timeline").json(), ("client has the answer", ended)]
+                if i >= 4:
+                    runs.append(sorted(events, key=lambda e: e[1]))
     finally:
         process.send_signal(signal.SIGINT)
         process.wait(timeout=30)
-    return statistics.median(times)
+    labels = [label for label, _ in runs[0]]
+    rows = []
+    for k, label in enumerate(labels):
+        same = [r for r in runs if [lab for lab, _ in r] == labels]
+        since = statistics.median(1000 * (r[k][1] - r[0][1]) for r in same)
+        step = statistics.median(1000 * (r[k][1] - r[k - 1][1]) for r in same) if k else 0.0
+        rows.append((label, since, step))
+    return rows
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--preset", default="myelodysplasia")
     parser.add_argument("--severity", type=float, default=100.0)
+    parser.add_argument("--max-steps", type=int, default=SimulationOptions.max_steps)
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--api", action="store_true", help="also time the request through a local server")
+    parser.add_argument("--serve-timed", type=int, metavar="PORT", help=argparse.SUPPRESS)  # --api's server
     args = parser.parse_args()
+    if args.serve_timed:
+        serve_timed(args.serve_timed)
+        return 0
     print("command:", shlex.join(["python", *sys.argv]))
-    by_method = in_process(AnalysisRequest(preset=args.preset, severity_pct=args.severity), args.repeats)
+    request = AnalysisRequest(preset=args.preset, severity_pct=args.severity, max_steps=args.max_steps)
+    by_method = in_process(request, args.repeats)
     print(f"{args.preset} {args.severity:g} %, in process (median of {args.repeats}), ms, full state by:")
     print(f"  {'':12s} {'BDF':>14s} {'Dormand–Prince':>16s}")
     for part in (*PARTS, "rest", "answer", "total"):
@@ -124,14 +267,15 @@ def main() -> int:
             value = total if part == "total" else parts[part]
             cells.append(f"{value:7.1f} ({100 * value / total:4.1f} %)")
         print(f"  {part:12s} {cells[0]:>14s} {cells[1]:>16s}")
-    total = by_method["bdf"]["analysis"] + by_method["bdf"]["answer"]
     if args.api:
-        def body_of(i):
-            return {"pathology": {"preset": args.preset, "severity": args.severity - 1e-6 * (i + 5)}}
+        sys.path.insert(0, str(Path(__file__).parent))
+        from bench_api import bodies
 
-        api_ms = through_api(body_of, args.repeats)
-        print(f"  through the API (2 workers, median of {args.repeats}): {api_ms:.1f} ms, "
-              f"server's own share {api_ms - total:.1f} ms")
+        rows = timeline(bodies(args.preset, args.severity, args.max_steps)[0], args.repeats)
+        print(f"through the API (2 workers, bench_api's uncached requests, median of {args.repeats}): ms since the "
+              "client sent it, ms since the point before")
+        for label, since, step in rows:
+            print(f"  {label:45s} {since:7.2f} {step:7.2f}")
     return 0
 
 
