@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pathogait.api.lean import DROPPED, EXACT, SIGNIFICANT_DIGITS, answer, rounded
+from pathogait.api.lean import DROPPED, EXACT, SIGNIFICANT_DIGITS, answer, lean_body, shortened_json
 
 #: The normal gait with the default number of steps: the answer the dashboard asks for first.
 NORMAL: dict = {}
@@ -103,12 +103,52 @@ _near_ties = st.builds(lambda k, e, towards: _moved((k + 0.5) * 10.0 ** e, towar
 _near_powers = st.builds(lambda e, towards: _moved(10.0 ** e, towards), st.integers(-300, 300), _ulp)
 
 
+_special = st.sampled_from([0.0, -0.0, 1e-4, 1e-5, 1e12, 1e13, 1e15, 1e16, 5e-324, 1.7976931348623157e308])
+
+
 @settings(max_examples=300, deadline=None)
-@given(st.lists(st.one_of(_floats, _near_ties, _near_powers), min_size=1, max_size=40)
+@given(st.lists(st.one_of(_floats, _near_ties, _near_powers, _special), max_size=40)
        .map(lambda xs: xs + [-x for x in xs]))
-def test_vectorised_shortening_is_pythons_to_the_last_bit(values):
+def test_vectorised_shortening_is_pythons_to_the_last_bit_and_written_as_json_writes_it(values):
+    text, ends = shortened_json(np.array(values))
+    assert len(ends) == len(values) and text.endswith(",") == bool(values) and (not values or ends[-1] == len(text))
+    written = [text[begin:end - 1] for begin, end in zip([0, *ends[:-1]], ends)]
     expected = np.array([float(f"{v:.{SIGNIFICANT_DIGITS}g}") for v in values])
-    assert rounded(np.array(values)).view(np.int64).tolist() == expected.view(np.int64).tolist()
+    assert np.array([float(w) for w in written]).view(np.int64).tolist() == expected.view(np.int64).tolist()
+    assert written == [json.dumps(v) for v in expected.tolist()]
+
+
+def _expected_lean(tree: dict) -> bytes:
+    """The lean body written the plain way: every float shortened by Python, the tree written by json."""
+    def short(value):
+        if isinstance(value, float):
+            return float(f"{value:.{SIGNIFICANT_DIGITS}g}")
+        if isinstance(value, dict):
+            return {k: short(v) for k, v in value.items()}
+        return [short(v) for v in value] if isinstance(value, (list, tuple)) else value
+
+    return json.dumps({k: v if k in EXACT else short(v) for k, v in tree.items() if k not in DROPPED},
+                      allow_nan=False, separators=(",", ":")).encode()
+
+
+_leaves = st.one_of(st.none(), st.booleans(), st.integers(-10 ** 20, 10 ** 20), st.text(max_size=5)
+                    .filter(lambda t: "\0" not in t), _floats, _near_ties)
+_trees = st.recursive(_leaves, lambda inner: st.one_of(
+    st.lists(inner, max_size=5), st.lists(_floats, min_size=1, max_size=5), st.lists(inner, max_size=3).map(tuple),
+    st.dictionaries(st.text(max_size=3).filter(lambda t: "\0" not in t), inner, max_size=4)), max_leaves=30)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.dictionaries(st.sampled_from(["a", "steps", *EXACT, *DROPPED]), _trees, max_size=4))
+def test_lean_body_is_the_tree_with_floats_shortened_written_by_json(tree):
+    assert lean_body(tree) == _expected_lean(tree)
+
+
+def test_a_lean_body_refuses_what_json_refuses():
+    with pytest.raises(ValueError):
+        lean_body({"x": [1.0, float("nan")]})
+    with pytest.raises(ValueError):
+        lean_body({"x": {"y": float("inf")}})
 
 
 def test_a_small_answer_is_not_compressed(client):

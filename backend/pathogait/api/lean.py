@@ -38,17 +38,17 @@ def encode(data) -> bytes:
     return json.dumps(data, allow_nan=False, separators=(",", ":")).encode()
 
 
-def rounded(values: np.ndarray) -> np.ndarray:
-    """``float(f"{v:.6g}")`` of every value (6 = SIGNIFICANT_DIGITS), vectorised, to the last bit.
+def _shortened(values: np.ndarray):
+    """``(k, n, doubtful, shortened)``: ``float(f"{v:.6g}")`` of every value (6 = SIGNIFICANT_DIGITS), to the
+    last bit, vectorised, as k / 10**n, the values whose k may be off, and the shortened doubles themselves.
 
     The shortened value is k / 10**n for the integer k = v × 10**n rounded half to even, with n such that k has
     SIGNIFICANT_DIGITS digits; one correctly rounded division (or product, for n < 0) of the exact k and 10**n
     is the double nearest to that decimal, as Python's parsing gives. v × 10**n itself is rounded once (an error
     below 2e-10 for k < 10**6), so k is exact unless v × 10**n lies that close to a half integer: those few
-    values, and those whose 10**n is not a double, are formatted by Python. (Where log10 puts n one off, v is
-    so close to a power of ten that k / 10**n is that power either way.)
+    values ("doubtful"), and those whose 10**n is not a double, are shortened by Python. (Where log10 puts n one
+    off, v is so close to a power of ten that k / 10**n is that power either way.)
     """
-    values = np.asarray(values, dtype=float)
     magnitude = np.abs(values)
     ordinary = np.isfinite(values) & (magnitude > 0)
     with np.errstate(all="ignore"):  # zeros, and the exponents out of reach, are dealt with below
@@ -61,66 +61,143 @@ def rounded(values: np.ndarray) -> np.ndarray:
     out[~ordinary] = values[~ordinary]  # zeros (with their sign), and nothing else: a body has no NaN
     for i in np.flatnonzero(doubtful):
         out[i] = _shortened_float(float(values[i]))
-    return out
+    return k, decimals, doubtful, out
 
 
 def _shortened_float(value: float) -> float:
     return float(f"{value:.{SIGNIFICANT_DIGITS}g}")
 
 
+#: Python writes a float in positional notation when its decimal point lies this many places after the first
+#: digit: -4 < place <= 16 (``repr``); up to _POSITIONAL_PLACES they are written here, vectorised.
+_POSITIONAL_PLACES = 12
+#: Most fraction digits of a shortened value written positionally: 6 digits after up to 3 zeros (0.000123456).
+_FRACTION_DIGITS = SIGNIFICANT_DIGITS + 3
+_POWERS = 10.0 ** np.arange(_POSITIONAL_PLACES + _FRACTION_DIGITS + 1)  # exact
+_ZERO = ord("0")
+
+
+def _last_digit(integers: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(integers // 10, their last digits as ASCII characters)``, for integers (doubles) below 2**53."""
+    tenth = np.floor(integers / 10)
+    return tenth, (integers - 10 * tenth + _ZERO).astype(np.uint8)
+
+
+def shortened_json(values: np.ndarray) -> tuple[str, np.ndarray]:
+    """``(text, ends)``: ``repr(float(f"{v:.6g}"))`` of every finite value (6 = SIGNIFICANT_DIGITS), as JSON
+    writes it, each followed by a comma, and where each value's comma ends (value i is
+    ``text[ends[i - 1]:ends[i] - 1]``, from 0 for the first).
+
+    The shortened double is the one nearest to the decimal k / 10**n (:func:`_shortened`), so Python's repr, the
+    shortest decimal that parses back to it, is k's digits without trailing zeros, with the point placed by n.
+    Each value is a row of a table of characters (sign, integer digits, point, fraction digits, comma), written
+    a column at a time and read row by row; values not written positionally by Python, or whose k is
+    doubtful, are formatted by Python into their row. The integers (below 10**13) are doubles, divided by
+    powers of ten and floored: exact, as every quotient lies at least 10**-13 of itself from the next integer.
+    """
+    values = np.asarray(values, dtype=float)
+    k, decimals, doubtful, out = _shortened(values)
+    digits = np.where(doubtful, 0.0, k)  # a doubtful k may be out of reach: Python formats those
+    fraction = decimals.copy()  # fraction digits of digits / 10**fraction, trailing zeros stripped below
+    for _ in range(SIGNIFICANT_DIGITS):  # k <= 10**6 has at most 6 of them
+        tenth = np.floor(digits / 10)
+        zero = (tenth * 10 == digits) & (digits > 0)
+        if not zero.any():
+            break
+        digits = np.where(zero, tenth, digits)
+        fraction -= zero
+    length = 1 + np.searchsorted(_POWERS[1:SIGNIFICANT_DIGITS + 1], digits, side="right")
+    place = length - fraction  # where the point lies after the first digit (Python's "decpt")
+    python = [(i, repr(float(out[i])).encode()) for i in
+              np.flatnonzero(doubtful | (place <= -4) | (place > _POSITIONAL_PLACES))]
+    place[[i for i, _ in python]] = 1
+    fraction = np.clip(fraction, 0, _FRACTION_DIGITS).astype(np.intp)
+    shift = _POWERS[fraction]
+    integer = np.where(fraction > 0, np.floor(digits / shift), digits * _POWERS[np.maximum(place - length, 0)
+                                                                               .astype(np.intp)])
+    decimal = np.where(fraction > 0, digits - integer * shift, 0.0)
+    width = np.maximum(fraction, 1)  # of the fraction, "0" at least
+    place = np.maximum(place, 1).astype(np.intp)  # integer digits, "0" at least
+    longest = max((len(text) for _, text in python), default=0)
+    fraction_columns = int(width.max(initial=1))
+    integer_columns = max(int(place.max(initial=1)), longest - fraction_columns - 1)  # a Python row fits
+    left_aligned = decimal * _POWERS[fraction_columns - width]
+    rows, columns = len(values), integer_columns + fraction_columns + 3
+    chars = np.empty((rows, columns), np.uint8)
+    kept = np.ones((rows, columns), bool)
+    chars[:, 0], kept[:, 0] = ord("-"), np.signbit(values)
+    point = integer_columns + 1
+    for c in range(integer_columns):  # from the units up
+        integer, digit = _last_digit(integer)
+        chars[:, point - 1 - c], kept[:, point - 1 - c] = digit, c < place
+    chars[:, point] = ord(".")
+    for c in range(fraction_columns - 1, -1, -1):  # from the last column
+        left_aligned, digit = _last_digit(left_aligned)
+        chars[:, point + 1 + c], kept[:, point + 1 + c] = digit, c < width
+    chars[:, -1] = ord(",")
+    lengths = kept[:, 0] + place + width + 2
+    for i, text in python:
+        chars[i, :len(text)] = np.frombuffer(text, np.uint8)
+        kept[i, :-1] = np.arange(columns - 1) < len(text)
+        lengths[i] = len(text) + 1
+    return chars[kept].tobytes().decode("ascii"), np.cumsum(lengths)
+
+
 #: The types of JSON's leaves other than floats: a list of only these is kept as it is.
 _OTHER_LEAVES = frozenset({str, int, bool, type(None)})
+#: A float's, or a list of floats', place in the skeleton of a lean body, and how JSON writes it.
+_PLACE = "\0"
+_PLACE_JSON = json.dumps(_PLACE)
 
 
-def _shortened(tree: dict) -> dict:
-    """``tree`` with every float shortened, all in one :func:`rounded`; tuples become lists, as in JSON.
-
-    One walk copies the tree and notes where each float goes (a dict's or list's item, or a whole list of
-    floats); the shortened floats are then put there.
-    """
+def _skeleton(tree: dict) -> tuple[dict, list[float], list[int]]:
+    """``(skeleton, floats, sizes)``: ``tree`` with each float and each list of only floats replaced by _PLACE
+    (tuples are lists, as in JSON), every float in the order JSON writes them, and per place the number of
+    floats of its list (0: a single float)."""
     found: list[float] = []
-    items: list[tuple] = []  # (container, key, index in found) of each float that is an item
-    runs: list[tuple] = []  # (list, index in found) of each list of floats
+    sizes: list[int] = []
+
+    def place(value: float) -> str:
+        found.append(value)
+        sizes.append(0)
+        return _PLACE
 
     def copied(value):
         if isinstance(value, dict):
-            out = {}
-            for k, v in value.items():
-                out[k] = item(out, k, v)
-            return out
+            return {k: place(v) if isinstance(v, float) else copied(v) if isinstance(v, (dict, list, tuple)) else v
+                    for k, v in value.items()}
         types = set(map(type, value))
         if types == {float}:
-            runs.append((out := list(value), len(found)))
             found.extend(value)
-            return out
+            sizes.append(len(value))
+            return _PLACE
         if types <= _OTHER_LEAVES:
-            return list(value)
-        out = []
-        for i, v in enumerate(value):
-            out.append(item(out, i, v))
-        return out
-
-    def item(container, key, value):
-        if isinstance(value, float):
-            items.append((container, key, len(found)))
-            found.append(value)
             return value
-        return copied(value) if isinstance(value, (dict, list, tuple)) else value
+        return [place(v) if isinstance(v, float) else copied(v) if isinstance(v, (dict, list, tuple)) else v
+                for v in value]
 
-    out = copied(tree)
-    short = rounded(np.array(found)).tolist()
-    for container, key, at in items:
-        container[key] = short[at]
-    for floats, at in runs:
-        floats[:] = short[at:at + len(floats)]
-    return out
+    return copied(tree), found, sizes
 
 
 def lean_body(analysis: dict) -> bytes:
-    """The lean body (compact JSON) of an analysis."""
+    """The lean body (compact JSON) of an analysis: its skeleton written by ``json``, its floats shortened and
+    written by :func:`shortened_json` (a fifth of the time json takes to write them), in their places."""
     kept = {k: v for k, v in analysis.items() if k not in DROPPED}
-    short = _shortened({k: v for k, v in kept.items() if k not in EXACT})
-    return encode({k: v if k in EXACT else short[k] for k, v in kept.items()})
+    skeleton, floats, sizes = _skeleton({k: v for k, v in kept.items() if k not in EXACT})
+    values = np.array(floats, dtype=float)
+    if not np.isfinite(values).all():
+        raise ValueError("Out of range float values are not JSON compliant")
+    pieces = json.dumps({k: v if k in EXACT else skeleton[k] for k, v in kept.items()}, allow_nan=False,
+                        separators=(",", ":")).split(_PLACE_JSON)
+    if len(pieces) != len(sizes) + 1:
+        raise ValueError("a string of the analysis holds NUL, the lean body's placeholder")
+    text, ends = shortened_json(values)
+    ends = [0, *ends[np.cumsum(np.maximum(sizes, 1), dtype=np.intp) - 1].tolist()] if sizes else [0]
+    out = [pieces[0]]
+    for size, begin, end, piece in zip(sizes, ends, ends[1:], pieces[1:]):
+        out.append(f"[{text[begin:end - 1]}]" if size else text[begin:end - 1])
+        out.append(piece)
+    return "".join(out).encode()
 
 
 def gzipped(body: bytes) -> bytes:
