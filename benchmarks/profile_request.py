@@ -187,7 +187,8 @@ def serve_timed(port: int) -> None:
     async def timed(scope, receive, sent):
         if scope["type"] == "http" and scope["path"] == "/timeline":
             body = json.dumps(_EVENTS).encode()
-            await sent({"type": "http.response.start", "status": 200, "headers": [(b"content-type", b"application/json")]})
+            await sent({"type": "http.response.start", "status": 200,
+                        "headers": [(b"content-type", b"application/json")]})
             return await sent({"type": "http.response.body", "body": body})
         if scope["type"] == "http" and scope["path"] == "/api/simulate":
             _EVENTS.clear()

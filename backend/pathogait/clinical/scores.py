@@ -41,10 +41,45 @@ def _pair(model, ref_mean) -> list[np.ndarray]:
     return _aligned(_cycle(model, "model"), _cycle(ref_mean, "ref_mean"))
 
 
+# The measures of aligned curves, over their last axis: one joint's (n,) curves or several joints' (J, n) at once
+# (row by row the same sums, so the same bits; the phase means are taken curve by curve).
+def _gvs(deviation: np.ndarray) -> np.ndarray:
+    return np.sqrt(np.mean(deviation ** 2, axis=-1))
+
+
+def _correlation(model: np.ndarray, ref_mean: np.ndarray) -> np.ndarray:
+    a = model - model.mean(axis=-1, keepdims=True)
+    b = ref_mean - ref_mean.mean(axis=-1, keepdims=True)
+    denominator = np.sqrt(np.sum(a * a, axis=-1) * np.sum(b * b, axis=-1))
+    with np.errstate(divide="ignore", invalid="ignore"):  # constant or NaN curves: NaN below
+        return np.where(denominator > 0, np.sum(a * b, axis=-1) / denominator, np.nan)
+
+
+def _timing(model: np.ndarray, ref_mean: np.ndarray) -> np.ndarray:
+    a, b = model[..., :-1], ref_mean[..., :-1]
+    a, b = a - a.mean(axis=-1, keepdims=True), b - b.mean(axis=-1, keepdims=True)
+    n = a.shape[-1]
+    xcorr = np.fft.irfft(np.fft.rfft(a) * np.conj(np.fft.rfft(b)), n=n)  # xcorr[k] = Σ a[t] b[t-k]
+    lag = np.argmax(xcorr, axis=-1)
+    lag = np.where(lag > n // 2, lag - n, lag)
+    return np.where(np.isnan(model).any(axis=-1) | np.isnan(ref_mean).any(axis=-1), np.nan, lag * 100.0 / n)
+
+
+def _within(deviation: np.ndarray, ref_sd: np.ndarray, k: float) -> np.ndarray:
+    distance = np.abs(deviation) / ref_sd
+    return np.where(np.isnan(distance).any(axis=-1), np.nan, 100.0 * np.mean(distance <= k, axis=-1))
+
+
+def _phase_means(values: np.ndarray, samples: tuple[np.ndarray, ...]) -> list[float]:
+    """Per phase, the mean of its samples of the curve ``values``, NaN where it has none: np.mean's sum
+    (pairwise, which a reduction of rows would not be) over the count, without its overhead."""
+    return [float(np.add.reduce(values[s])) / len(s) if len(s) else float("nan") for s in samples]
+
+
 def gait_variable_score(model, ref_mean) -> float:
     """GVS: RMS over the cycle of ``model - ref_mean`` (Baker et al. 2009), in the curves' unit."""
     model, ref_mean = _pair(model, ref_mean)
-    return float(np.sqrt(np.mean((model - ref_mean) ** 2)))
+    return float(_gvs(model - ref_mean))
 
 
 def sagittal_gait_profile_score(gvs_by_joint: Mapping[str, float]) -> float:
@@ -54,10 +89,7 @@ def sagittal_gait_profile_score(gvs_by_joint: Mapping[str, float]) -> float:
 
 def shape_correlation(model, ref_mean) -> float:
     """Pearson correlation of the two curves over the cycle; NaN if either is constant or has NaN."""
-    model, ref_mean = _pair(model, ref_mean)
-    a, b = model - model.mean(), ref_mean - ref_mean.mean()
-    denominator = np.sqrt(np.sum(a * a) * np.sum(b * b))
-    return float(np.sum(a * b) / denominator) if denominator > 0 else float("nan")
+    return float(_correlation(*_pair(model, ref_mean)))
 
 
 def timing_shift(model, ref_mean) -> float:
@@ -65,24 +97,16 @@ def timing_shift(model, ref_mean) -> float:
 
     Positive = the model lags the reference: ``model(t) ≈ ref_mean(t - shift)``. Uses the unique samples
     (0 % up to one step before 100 %), so the resolution is the grid step (1 % or 2 %); range (-50, 50].
+    NaN if either curve has NaN.
     """
-    model, ref_mean = _pair(model, ref_mean)
-    if np.isnan(model).any() or np.isnan(ref_mean).any():
-        return float("nan")
-    a, b = model[:-1] - model[:-1].mean(), ref_mean[:-1] - ref_mean[:-1].mean()
-    xcorr = np.fft.irfft(np.fft.rfft(a) * np.conj(np.fft.rfft(b)), n=len(a))  # xcorr[k] = Σ a[t] b[t-k]
-    lag = int(np.argmax(xcorr))
-    if lag > len(a) // 2:
-        lag -= len(a)
-    return lag * 100.0 / len(a)
+    return float(_timing(*_pair(model, ref_mean)))
 
 
 def within_band(model, ref_mean, ref_sd, k: float = 1.0) -> float:
     """Share of the cycle's samples (%) where ``|model - ref_mean| <= k * ref_sd``; NaN if any sample is NaN."""
     model, ref_mean, ref_sd = _aligned(_cycle(model, "model"), _cycle(ref_mean, "ref_mean"),
                                        _cycle(ref_sd, "ref_sd"))
-    distance = np.abs(model - ref_mean) / ref_sd
-    return float("nan") if np.isnan(distance).any() else float(100.0 * np.mean(distance <= k))
+    return float(_within(model - ref_mean, ref_sd, k))
 
 
 @functools.lru_cache(maxsize=256)
@@ -93,6 +117,13 @@ def _phase_samples(phases: tuple[tuple[str, tuple[float, float]], ...], n: int) 
     for name, bounds in phases:
         check_phase(name, bounds)
     return tuple(np.flatnonzero(phase_mask(percent, bounds)) for _, bounds in phases)
+
+
+def _phase_table(phases: Mapping[str, tuple[float, float]], deviation: list[float],
+                 in_sd: list[float] | None) -> dict[str, dict]:
+    return {name: {"start": float(start), "end": float(end), "mean_deviation": deviation[i],
+                   "mean_deviation_sd": None if in_sd is None else in_sd[i]}
+            for i, (name, (start, end)) in enumerate(phases.items())}
 
 
 def phase_deviations(model, ref_mean, ref_sd=None,
@@ -106,28 +137,29 @@ def phase_deviations(model, ref_mean, ref_sd=None,
     phases = RANCHO_PHASES if phases is None else phases
     model, ref_mean = _pair(model, ref_mean)
     deviation = model - ref_mean
+    samples = _phase_samples(tuple(phases.items()), len(deviation))
     in_sd = None if ref_sd is None else deviation / _aligned(_cycle(ref_sd, "ref_sd"), deviation)[0]
-    out = {}
-    for (name, (start, end)), samples in zip(phases.items(), _phase_samples(tuple(phases.items()), len(deviation))):
-        out[name] = {"start": float(start), "end": float(end), "mean_deviation": _mean(deviation, samples),
-                     "mean_deviation_sd": None if in_sd is None else _mean(in_sd, samples)}
-    return out
-
-
-def _mean(values: np.ndarray, samples: np.ndarray) -> float:
-    """The mean of ``values[samples]``, NaN if there is none: np.mean's sum (pairwise) over the count, without
-    its overhead."""
-    return float(np.add.reduce(values[samples])) / len(samples) if len(samples) else float("nan")
+    return _phase_table(phases, _phase_means(deviation, samples),
+                        None if in_sd is None else _phase_means(in_sd, samples))
 
 
 def _json_ready(value, where: str, nulls: list[str]):
-    """Floats as floats, NaN as None (its path appended to ``nulls``); dicts recursively."""
-    if isinstance(value, dict):
-        return {k: _json_ready(v, f"{where}.{k}", nulls) for k, v in value.items()}
-    if isinstance(value, float) and not math.isfinite(value):
+    """Floats as floats, NaN as None (its path appended to ``nulls``); dicts recursively (a path is spelled out
+    only for a dict or a null: most values are finite floats)."""
+    if isinstance(value, float):
+        if math.isfinite(value):
+            return value
         nulls.append(where)
         return None
-    return value
+    if not isinstance(value, dict):
+        return value
+    out = {}
+    for k, v in value.items():
+        if isinstance(v, float) and math.isfinite(v):
+            out[k] = v
+        else:
+            out[k] = _json_ready(v, f"{where}.{k}", nulls) if isinstance(v, (float, dict)) else v
+    return out
 
 
 def _joint_curves(curves: Mapping[str, np.ndarray], joints: Sequence[str], name: str) -> dict[str, np.ndarray]:
@@ -140,21 +172,40 @@ def _joint_curves(curves: Mapping[str, np.ndarray], joints: Sequence[str], name:
 
 def _compare(model: dict[str, np.ndarray], means: Mapping[str, np.ndarray],
              sds: Mapping[str, np.ndarray] | None, phases: Mapping[str, tuple[float, float]] | None) -> dict:
-    """Per-joint measures and the sagittal GPS (JSON-ready); SD-based measures are None without ``sds``."""
+    """Per-joint measures and the sagittal GPS (JSON-ready); SD-based measures are None without ``sds``.
+
+    The joints whose curves share one grid are measured together, as rows of (joints, samples) arrays.
+    """
     per_joint, notes, nulls = {}, [], []
+    phases = RANCHO_PHASES if phases is None else phases
+    curves = {}  # joint -> its model, mean (and SD) curves on a common grid
     for joint, a in model.items():
-        b, sd = means[joint], None if sds is None else sds[joint]
         if np.isnan(a).any():
             notes.append(f"{joint}: {int(np.isnan(a).sum())} of {len(a)} model samples are missing (NaN)")
-        per_joint[joint] = {
-            "samples": len(_pair(a, b)[0]), "gvs": gait_variable_score(a, b),
-            "correlation": shape_correlation(a, b), "timing_shift_percent": timing_shift(a, b),
-            "within_1sd_percent": None if sd is None else within_band(a, b, sd),
-            "phases": phase_deviations(a, b, sd, phases)}
+        given = (a, means[joint]) if sds is None else (a, means[joint], sds[joint])
+        curves[joint] = _aligned(*(_cycle(c, name) for c, name in zip(given, ("model", "ref_mean", "ref_sd"))))
+    grids: dict[int, list[str]] = {}
+    for joint, aligned in curves.items():
+        grids.setdefault(len(aligned[0]), []).append(joint)
+    for n, joints in grids.items():
+        rows = [np.stack([curves[j][i] for j in joints]) for i in range(len(curves[joints[0]]))]
+        deviation = rows[0] - rows[1]
+        samples = _phase_samples(tuple(phases.items()), n)
+        gvs, correlation, shift = (_gvs(deviation).tolist(), _correlation(rows[0], rows[1]).tolist(),
+                                   _timing(rows[0], rows[1]).tolist())
+        band = None if sds is None else _within(deviation, rows[2], 1.0).tolist()
+        in_sd = None if sds is None else deviation / rows[2]
+        for i, joint in enumerate(joints):
+            per_joint[joint] = {
+                "samples": n, "gvs": gvs[i], "correlation": correlation[i], "timing_shift_percent": shift[i],
+                "within_1sd_percent": None if band is None else band[i],
+                "phases": _phase_table(phases, _phase_means(deviation[i], samples),
+                                       None if in_sd is None else _phase_means(in_sd[i], samples))}
+    per_joint = {joint: per_joint[joint] for joint in model}  # in the order given
     gps = sagittal_gait_profile_score({j: m["gvs"] for j, m in per_joint.items()})
     result = {"joints": _json_ready(per_joint, "joints", nulls),
               "sagittal_gps": _json_ready(gps, "sagittal_gps", nulls)}
-    empty = [name for name, bounds in (RANCHO_PHASES if phases is None else phases).items() if is_empty(bounds)]
+    empty = [name for name, bounds in phases.items() if is_empty(bounds)]
     if empty:
         notes.append(f"empty phase(s) {', '.join(empty)} (start == end): their deviations are null")
     if nulls:
