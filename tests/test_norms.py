@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pathogait.clinical.norms import PERCENT, list_norms, load_norms, read_curves
+from pathogait.clinical.norms import PERCENT, list_norms, load_norms, loaded, read_curves
 from pathogait.errors import PathogaitError
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -194,6 +194,22 @@ def test_data_dir_from_environment(monkeypatch, tmp_path):
     assert err.value.field == "data_dir" and str(tmp_path) in str(err.value)
     monkeypatch.setenv("PATHOGAIT_DATA_DIR", str(ROOT / "data"))
     assert load_norms(ADULTS).n == 42
+
+
+def test_loaded_says_what_load_norms_has_cached(tmp_path):
+    """A data folder of its own (a copy), so that no other test has loaded from it."""
+    data = tmp_path / "data"
+    (data / "reference").mkdir(parents=True)
+    for name in ("catalogue.csv", "children_101.csv"):
+        (data / "reference" / name).write_bytes((REFERENCE / name).read_bytes())
+    child = "schwartz2008-children-free"
+    assert not loaded(child, data)
+    norms = load_norms(child, data)
+    assert loaded(child, data) and loaded(child, str(data)) and load_norms(child, data) is norms
+    assert not loaded(child, data, hip="thigh_inclination") and not loaded("schwartz2008-children-slow", data)
+    with pytest.raises(PathogaitError):
+        load_norms("nope", data)
+    assert not loaded("nope", data)
 
 
 def test_every_dataset_in_provenance():

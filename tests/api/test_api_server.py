@@ -9,7 +9,7 @@ import pytest
 
 from contracts import assert_error
 from live import live_server
-from pathogait.api.server import kernel_cache_dir
+from pathogait.api.server import ensure_kernel_cache_dir, kernel_cache_dir
 
 
 @pytest.fixture(scope="module")
@@ -39,6 +39,7 @@ def test_the_kernel_cache_is_where_numba_puts_it(monkeypatch):
     monkeypatch.delenv("NUMBA_CACHE_DIR", raising=False)
     folder = kernel_cache_dir()
     assert os.path.isdir(folder) and "NUMBA_CACHE_DIR" not in os.environ
+    assert ensure_kernel_cache_dir() == folder and "NUMBA_CACHE_DIR" not in os.environ
 
 
 def test_nowhere_writable_for_the_kernels_gives_the_workers_a_private_folder(monkeypatch):
@@ -52,6 +53,7 @@ def test_nowhere_writable_for_the_kernels_gives_the_workers_a_private_folder(mon
     monkeypatch.setattr(caching, "FunctionCache", no_locator)
     monkeypatch.setenv("NUMBA_CACHE_DIR", "")  # recorded, so that the teardown removes what serve sets
     monkeypatch.delenv("NUMBA_CACHE_DIR")
-    folder = kernel_cache_dir()
+    assert kernel_cache_dir() is None and "NUMBA_CACHE_DIR" not in os.environ  # the question changes nothing
+    folder = ensure_kernel_cache_dir()
     assert os.environ["NUMBA_CACHE_DIR"] == folder and os.listdir(folder) == [] and os.access(folder, os.W_OK)
     os.rmdir(folder)

@@ -9,8 +9,8 @@ process, keyed on the resolved data folder and the options.
 
 from __future__ import annotations
 
-import functools
 import os
+import threading
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import MappingProxyType
@@ -159,7 +159,6 @@ def subject_curves(table: pd.DataFrame, column: str, side: str) -> np.ndarray:
     return table[table["side"] == side].pivot(index="subject", columns="percent", values=column).to_numpy()
 
 
-@functools.lru_cache(maxsize=64)
 def _load(root: Path, ref_id: str, hip: str, side: str) -> Norms:
     catalogue = _catalogue(root)
     if ref_id not in catalogue.index:
@@ -187,9 +186,20 @@ def _load(root: Path, ref_id: str, hip: str, side: str) -> Norms:
                      curves=MappingProxyType(curves), subject_ids=subject_ids)
 
 
+#: The references loaded, by (data folder, id, hip, side): at most _CACHE_SIZE, the oldest forgotten first.
+_CACHE_SIZE = 64
+_cache: dict[tuple[Path, str, str, str], Norms] = {}
+_cache_lock = threading.Lock()  # for the writers: load_norms runs in the server's threads too
+
+
+def loaded(ref_id: str, data_dir: str | os.PathLike | None = None, hip: str = "flexion", side: str = "both") -> bool:
+    """Whether :func:`load_norms` has these in its cache (it then answers at once, without reading a file)."""
+    return (resolve_data_dir(data_dir), ref_id, hip, side) in _cache
+
+
 def load_norms(ref_id: str, data_dir: str | os.PathLike | None = None, hip: str = "flexion",
                side: str = "both") -> Norms:
-    """Load a reference by id (see :func:`list_norms`).
+    """Load a reference by id (see :func:`list_norms`); cached (see :func:`loaded`).
 
     hip : "flexion" (thigh relative to pelvis) or "thigh_inclination" (thigh from vertical, adults only).
     side : "both" (sides averaged per subject, default), "right" or "left" (adults only).
@@ -199,4 +209,12 @@ def load_norms(ref_id: str, data_dir: str | os.PathLike | None = None, hip: str 
         raise PathogaitError("hip", f"unknown hip option '{hip}'; available: {', '.join(HIP_OPTIONS)}")
     if side not in NORM_SIDES:
         raise PathogaitError("side", f"unknown side '{side}'; available: {', '.join(NORM_SIDES)}")
-    return _load(resolve_data_dir(data_dir), ref_id, hip, side)
+    key = (resolve_data_dir(data_dir), ref_id, hip, side)
+    norms = _cache.get(key)
+    if norms is None:
+        norms = _load(*key)
+        with _cache_lock:
+            norms = _cache.setdefault(key, norms)  # a reference loaded twice at once: the first one kept
+            while len(_cache) > _CACHE_SIZE:
+                del _cache[next(iter(_cache))]
+    return norms

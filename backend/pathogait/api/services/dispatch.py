@@ -21,7 +21,7 @@ from pathogait.api.services import worker as jobs
 from pathogait.api.services.cache import ResultCache
 from pathogait.api.services.pool import CallTimeout, WorkerPool
 from pathogait.clinical.measured import MeasuredCycle
-from pathogait.clinical.norms import Norms, load_norms, resolve_data_dir
+from pathogait.clinical.norms import Norms, load_norms, loaded
 from pathogait.errors import InputError, PathogaitError
 
 
@@ -33,27 +33,21 @@ def cache_key(kind: str, canonical: dict) -> str:
 REFERENCE_FIELDS = ("reference", "hip", "side")
 
 
-#: The references (id, data folder, hip, side) loaded once: load_norms answers them from its cache in about
-#: 20 µs, less than a round trip to a thread (about 120 µs); their first load reads CSV files, in a thread.
-_LOADED: set[tuple] = set()
-
-
 async def requested_norms(ref_id: str, data_dir, hip: str, side: str = "both") -> Norms:
     """The reference a request names; InputError (→ 422) for an unknown id or an option it lacks.
 
     These are the only checks of a request that need the data folder (a setting), so the schema cannot do them.
+    A loaded reference comes from load_norms' cache at once, in about 20 µs, less than a round trip to a thread
+    (about 120 µs); a first load reads CSV files, in a thread.
     """
-    loaded = (ref_id, resolve_data_dir(data_dir), hip, side)
     try:
-        if loaded in _LOADED:
+        if loaded(ref_id, data_dir, hip, side):
             return load_norms(ref_id, data_dir, hip, side)
-        norms = await run_in_threadpool(load_norms, ref_id, data_dir, hip, side)
+        return await run_in_threadpool(load_norms, ref_id, data_dir, hip, side)
     except PathogaitError as exc:
         if exc.field not in REFERENCE_FIELDS:
             raise  # the data folder itself is broken: a 500
         raise InputError(exc.field, exc.detail) from None
-    _LOADED.add(loaded)
-    return norms
 
 
 async def check_reference(request: AnalysisRequest, data_dir) -> None:
