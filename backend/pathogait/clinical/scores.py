@@ -70,10 +70,11 @@ def _within(deviation: np.ndarray, ref_sd: np.ndarray, k: float) -> np.ndarray:
     return np.where(np.isnan(distance).any(axis=-1), np.nan, 100.0 * np.mean(distance <= k, axis=-1))
 
 
-def _phase_means(values: np.ndarray, samples: tuple[np.ndarray, ...]) -> list[float]:
+def _phase_means(values: np.ndarray, samples: tuple[slice, ...]) -> list[float]:
     """Per phase, the mean of its samples of the curve ``values``, NaN where it has none: np.mean's sum
     (pairwise, which a reduction of rows would not be) over the count, without its overhead."""
-    return [float(np.add.reduce(values[s])) / len(s) if len(s) else float("nan") for s in samples]
+    sums, counts = [np.add.reduce(values[s]) for s in samples], [s.stop - s.start for s in samples]
+    return [float(total) / count if count else float("nan") for total, count in zip(sums, counts)]
 
 
 def gait_variable_score(model, ref_mean) -> float:
@@ -110,13 +111,18 @@ def within_band(model, ref_mean, ref_sd, k: float = 1.0) -> float:
 
 
 @functools.lru_cache(maxsize=256)
-def _phase_samples(phases: tuple[tuple[str, tuple[float, float]], ...], n: int) -> tuple[np.ndarray, ...]:
-    """Per phase, the indices of its samples on an n-sample grid by :func:`~pathogait.clinical.phases.phase_mask`
-    (empty phases: none); cached, as every joint of a comparison and every analysis of a gait share them."""
+def _phase_samples(phases: tuple[tuple[str, tuple[float, float]], ...], n: int) -> tuple[slice, ...]:
+    """Per phase, its samples on an n-sample grid by :func:`~pathogait.clinical.phases.phase_mask`, a run of
+    them as the phase is an interval (empty phases: none); cached, as every joint of a comparison and every
+    analysis of a gait share them."""
     percent = np.linspace(0.0, 100.0, n)
     for name, bounds in phases:
         check_phase(name, bounds)
-    return tuple(np.flatnonzero(phase_mask(percent, bounds)) for _, bounds in phases)
+    runs = []
+    for _, bounds in phases:
+        inside = np.flatnonzero(phase_mask(percent, bounds))
+        runs.append(slice(int(inside[0]), int(inside[-1]) + 1) if len(inside) else slice(0, 0))
+    return tuple(runs)
 
 
 def _phase_table(phases: Mapping[str, tuple[float, float]], deviation: list[float],
