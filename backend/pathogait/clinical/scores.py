@@ -125,10 +125,22 @@ def _phase_samples(phases: tuple[tuple[str, tuple[float, float]], ...], n: int) 
     return tuple(runs)
 
 
-def _phase_table(phases: Mapping[str, tuple[float, float]], deviation: list[float],
-                 in_sd: list[float] | None) -> dict[str, dict]:
-    return {name: {"start": float(start), "end": float(end), "mean_deviation": deviation[i],
-                   "mean_deviation_sd": None if in_sd is None else in_sd[i]}
+def _null(value: float | None, nulls: list[str] | None, where: str) -> float | None:
+    """``value``, or None for NaN (or an infinity) with ``where`` appended to ``nulls``; as it is without
+    ``nulls``."""
+    if nulls is None or value is None or math.isfinite(value):
+        return value
+    nulls.append(where)
+    return None
+
+
+def _phase_table(phases: Mapping[str, tuple[float, float]], deviation: list[float], in_sd: list[float] | None,
+                 nulls: list[str] | None = None, where: str = "phases") -> dict[str, dict]:
+    """Per phase its bounds (checked, so finite) and deviations; with ``nulls``, JSON-ready (:func:`_null`)."""
+    return {name: {"start": float(start), "end": float(end),
+                   "mean_deviation": _null(deviation[i], nulls, f"{where}.{name}.mean_deviation"),
+                   "mean_deviation_sd": None if in_sd is None else _null(in_sd[i], nulls,
+                                                                         f"{where}.{name}.mean_deviation_sd")}
             for i, (name, (start, end)) in enumerate(phases.items())}
 
 
@@ -149,25 +161,6 @@ def phase_deviations(model, ref_mean, ref_sd=None,
                         None if in_sd is None else _phase_means(in_sd, samples))
 
 
-def _json_ready(value, where: str, nulls: list[str]):
-    """Floats as floats, NaN as None (its path appended to ``nulls``); dicts recursively (a path is spelled out
-    only for a dict or a null: most values are finite floats)."""
-    if isinstance(value, float):
-        if math.isfinite(value):
-            return value
-        nulls.append(where)
-        return None
-    if not isinstance(value, dict):
-        return value
-    out = {}
-    for k, v in value.items():
-        if isinstance(v, float) and math.isfinite(v):
-            out[k] = v
-        else:
-            out[k] = _json_ready(v, f"{where}.{k}", nulls) if isinstance(v, (float, dict)) else v
-    return out
-
-
 def _joint_curves(curves: Mapping[str, np.ndarray], joints: Sequence[str], name: str) -> dict[str, np.ndarray]:
     """The curves of ``joints``, checked; PathogaitError naming ``name`` for a missing or misshapen one."""
     missing = [joint for joint in joints if joint not in curves]
@@ -182,7 +175,7 @@ def _compare(model: dict[str, np.ndarray], means: Mapping[str, np.ndarray],
 
     The joints whose curves share one grid are measured together, as rows of (joints, samples) arrays.
     """
-    per_joint, notes, nulls = {}, [], []
+    per_joint, notes = {}, []
     phases = RANCHO_PHASES if phases is None else phases
     curves = {}  # joint -> its model, mean (and SD) curves on a common grid
     for joint, a in model.items():
@@ -193,6 +186,8 @@ def _compare(model: dict[str, np.ndarray], means: Mapping[str, np.ndarray],
     grids: dict[int, list[str]] = {}
     for joint, aligned in curves.items():
         grids.setdefault(len(aligned[0]), []).append(joint)
+    joint_nulls = {joint: [] for joint in model}  # each joint's, in the order of its measures
+    raw_gvs = {}  # NaN where not computable
     for n, joints in grids.items():
         rows = [np.stack([curves[j][i] for j in joints]) for i in range(len(curves[joints[0]]))]
         deviation = rows[0] - rows[1]
@@ -202,15 +197,20 @@ def _compare(model: dict[str, np.ndarray], means: Mapping[str, np.ndarray],
         band = None if sds is None else _within(deviation, rows[2], 1.0).tolist()
         in_sd = None if sds is None else deviation / rows[2]
         for i, joint in enumerate(joints):
+            where, null, raw_gvs[joint] = f"joints.{joint}", joint_nulls[joint], gvs[i]
             per_joint[joint] = {
-                "samples": n, "gvs": gvs[i], "correlation": correlation[i], "timing_shift_percent": shift[i],
-                "within_1sd_percent": None if band is None else band[i],
+                "samples": n, "gvs": _null(gvs[i], null, f"{where}.gvs"),
+                "correlation": _null(correlation[i], null, f"{where}.correlation"),
+                "timing_shift_percent": _null(shift[i], null, f"{where}.timing_shift_percent"),
+                "within_1sd_percent": None if band is None else _null(band[i], null,
+                                                                      f"{where}.within_1sd_percent"),
                 "phases": _phase_table(phases, _phase_means(deviation[i], samples),
-                                       None if in_sd is None else _phase_means(in_sd[i], samples))}
+                                       None if in_sd is None else _phase_means(in_sd[i], samples), null,
+                                       f"{where}.phases")}
     per_joint = {joint: per_joint[joint] for joint in model}  # in the order given
-    gps = sagittal_gait_profile_score({j: m["gvs"] for j, m in per_joint.items()})
-    result = {"joints": _json_ready(per_joint, "joints", nulls),
-              "sagittal_gps": _json_ready(gps, "sagittal_gps", nulls)}
+    nulls = [where for joint in model for where in joint_nulls[joint]]
+    gps = sagittal_gait_profile_score({joint: raw_gvs[joint] for joint in model})
+    result = {"joints": per_joint, "sagittal_gps": _null(gps, nulls, "sagittal_gps")}
     empty = [name for name, bounds in phases.items() if is_empty(bounds)]
     if empty:
         notes.append(f"empty phase(s) {', '.join(empty)} (start == end): their deviations are null")
