@@ -9,6 +9,7 @@ process, keyed on the resolved data folder and the options.
 
 from __future__ import annotations
 
+import functools
 import os
 import threading
 from dataclasses import dataclass, field, replace
@@ -20,7 +21,7 @@ import numpy as np
 import pandas as pd
 
 from pathogait.errors import PathogaitError
-from pathogait.resources import shipped_folder
+from pathogait.resources import FOLDERS, shipped_folder
 from pathogait.vocabulary import SIDES
 
 PERCENT = np.linspace(0.0, 100.0, 101)
@@ -85,7 +86,19 @@ class Norms:
 
 def resolve_data_dir(data_dir: str | os.PathLike | None = None) -> Path:
     """``data_dir``, else env ``PATHOGAIT_DATA_DIR``, else the data shipped with the package (or the checkout's
-    ``data/``, :func:`pathogait.resources.shipped_folder`); resolved to an absolute path."""
+    ``data/``, :func:`pathogait.resources.shipped_folder`); resolved to an absolute path.
+
+    Cached per argument, environment variable and working directory (a search of the package and a resolution
+    of the path, about 0.1 ms, on every request otherwise): the folders are taken not to move while the
+    process runs."""
+    return _resolved(None if data_dir is None else os.fspath(data_dir), os.environ.get(FOLDERS["data"]),
+                     os.getcwd())
+
+
+@functools.lru_cache(maxsize=64)
+def _resolved(data_dir: str | None, override: str | None, cwd: str) -> Path:
+    """:func:`resolve_data_dir`'s answer; ``override`` and ``cwd`` are what it depends on besides ``data_dir``
+    (shipped_folder reads the variable itself)."""
     return shipped_folder("data") if data_dir is None else Path(data_dir).resolve()
 
 
