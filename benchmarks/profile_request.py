@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Where the time of one analysis goes: simulation, cycle extraction, comparisons, the rest, its answer (issue 12).
 
-    python benchmarks/profile_request.py [--preset myelodysplasia --severity 100] [--repeats 5] [--api]
+    python benchmarks/profile_request.py [--preset myelodysplasia --severity 100] [--max-steps 40] [--repeats 5]
+                                         [--api]
 
 Times each part of :func:`pathogait.analysis.analyse.analyse` in this process (median of --repeats runs after a
 warm-up, so the model's normal gait and the reference curves are cached as in a server's worker): the
@@ -9,8 +10,11 @@ simulation of the request's walk, both legs' cycles, the comparisons with the re
 the rest of the analysis (summary, phases, effort, stick figure), and the worker's answer (the lean JSON body,
 gzipped, and the analysis pickled: :func:`pathogait.api.lean.answer`); for
 each of the compiled engine's full-state methods (BDF, the default, and Dormand–Prince), runs alternating. With
---api it also starts `pathogait serve` (2 workers, loopback) and times the same request end to end (median,
-each request new: its severity moved by 1e-6 %), so the difference is the server's own share (HTTP, pool).
+--api it also prints the timeline of one request through the server (2 workers, loopback, bench_api's uncached
+requests over one kept-alive connection): an instrumented `pathogait serve` stamps, on the machine-wide
+perf_counter clock, the client's send, the HTTP parse, the route, the cache key, the reference check, the pool
+call, the worker's parts (walks, cycles, effort, comparisons, stick figure, lean body, gzip), the reply and the
+response; per point, the median ms since the client sent the request and since the point before.
 """
 
 from __future__ import annotations
