@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import functools
 import os
+import threading
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import MappingProxyType
@@ -20,7 +21,7 @@ import numpy as np
 import pandas as pd
 
 from pathogait.errors import PathogaitError
-from pathogait.resources import shipped_folder
+from pathogait.resources import FOLDERS, shipped_folder
 from pathogait.vocabulary import SIDES
 
 PERCENT = np.linspace(0.0, 100.0, 101)
@@ -85,7 +86,19 @@ class Norms:
 
 def resolve_data_dir(data_dir: str | os.PathLike | None = None) -> Path:
     """``data_dir``, else env ``PATHOGAIT_DATA_DIR``, else the data shipped with the package (or the checkout's
-    ``data/``, :func:`pathogait.resources.shipped_folder`); resolved to an absolute path."""
+    ``data/``, :func:`pathogait.resources.shipped_folder`); resolved to an absolute path.
+
+    Cached per argument, environment variable and working directory (a search of the package and a resolution
+    of the path, about 0.1 ms, on every request otherwise): the folders are taken not to move while the
+    process runs."""
+    return _resolved(None if data_dir is None else os.fspath(data_dir), os.environ.get(FOLDERS["data"]),
+                     os.getcwd())
+
+
+@functools.lru_cache(maxsize=64)
+def _resolved(data_dir: str | None, override: str | None, cwd: str) -> Path:
+    """:func:`resolve_data_dir`'s answer; ``override`` and ``cwd`` are what it depends on besides ``data_dir``
+    (shipped_folder reads the variable itself)."""
     return shipped_folder("data") if data_dir is None else Path(data_dir).resolve()
 
 
@@ -159,7 +172,6 @@ def subject_curves(table: pd.DataFrame, column: str, side: str) -> np.ndarray:
     return table[table["side"] == side].pivot(index="subject", columns="percent", values=column).to_numpy()
 
 
-@functools.lru_cache(maxsize=64)
 def _load(root: Path, ref_id: str, hip: str, side: str) -> Norms:
     catalogue = _catalogue(root)
     if ref_id not in catalogue.index:
@@ -187,9 +199,20 @@ def _load(root: Path, ref_id: str, hip: str, side: str) -> Norms:
                      curves=MappingProxyType(curves), subject_ids=subject_ids)
 
 
+#: The references loaded, by (data folder, id, hip, side): at most _CACHE_SIZE, the oldest forgotten first.
+_CACHE_SIZE = 64
+_cache: dict[tuple[Path, str, str, str], Norms] = {}
+_cache_lock = threading.Lock()  # for the writers: load_norms runs in the server's threads too
+
+
+def loaded(ref_id: str, data_dir: str | os.PathLike | None = None, hip: str = "flexion", side: str = "both") -> bool:
+    """Whether :func:`load_norms` has these in its cache (it then answers at once, without reading a file)."""
+    return (resolve_data_dir(data_dir), ref_id, hip, side) in _cache
+
+
 def load_norms(ref_id: str, data_dir: str | os.PathLike | None = None, hip: str = "flexion",
                side: str = "both") -> Norms:
-    """Load a reference by id (see :func:`list_norms`).
+    """Load a reference by id (see :func:`list_norms`); cached (see :func:`loaded`).
 
     hip : "flexion" (thigh relative to pelvis) or "thigh_inclination" (thigh from vertical, adults only).
     side : "both" (sides averaged per subject, default), "right" or "left" (adults only).
@@ -199,4 +222,12 @@ def load_norms(ref_id: str, data_dir: str | os.PathLike | None = None, hip: str 
         raise PathogaitError("hip", f"unknown hip option '{hip}'; available: {', '.join(HIP_OPTIONS)}")
     if side not in NORM_SIDES:
         raise PathogaitError("side", f"unknown side '{side}'; available: {', '.join(NORM_SIDES)}")
-    return _load(resolve_data_dir(data_dir), ref_id, hip, side)
+    key = (resolve_data_dir(data_dir), ref_id, hip, side)
+    norms = _cache.get(key)
+    if norms is None:
+        norms = _load(*key)
+        with _cache_lock:
+            norms = _cache.setdefault(key, norms)  # a reference loaded twice at once: the first one kept
+            while len(_cache) > _CACHE_SIZE:
+                del _cache[next(iter(_cache))]
+    return norms
