@@ -82,11 +82,15 @@ def norms_block(ref_id: str, data_dir, hip: str, body_mass_kg: float) -> dict:
             **_norms_curves(scale_moments(reference, body_mass_kg))}
 
 
+def curve_json(curve) -> dict:
+    """A reference curve's mean and SD per sample (a sample no subject covers is null), unit and convention."""
+    return {"mean": [None if np.isnan(v) else float(v) for v in curve.mean],
+            "sd": [None if np.isnan(v) else float(v) for v in curve.sd],
+            "unit": curve.unit, "convention": curve.convention}
+
+
 def _norms_curves(reference) -> dict:
     out = {}
     for (joint, quantity), curve in reference.curves.items():
-        out.setdefault(quantity, {})[joint] = {
-            "mean": [None if np.isnan(v) else float(v) for v in curve.mean],
-            "sd": [None if np.isnan(v) else float(v) for v in curve.sd],
-            "unit": curve.unit, "convention": curve.convention}
+        out.setdefault(quantity, {})[joint] = curve_json(curve)
     return out

@@ -5,12 +5,12 @@ from __future__ import annotations
 from functools import cache
 from typing import Literal
 
-import numpy as np
 from fastapi import APIRouter, Query, Request
 from starlette.concurrency import run_in_threadpool
 
 from pathogait import __version__
 from pathogait.analysis.request import AnalysisRequest
+from pathogait.analysis.serialise import curve_json
 from pathogait.analysis.sweep import TOLERANCE_PCT
 from pathogait.api.deps import CacheDep, PoolDep, SettingsDep, warming
 from pathogait.api.errors import FieldHTTPException
@@ -125,10 +125,6 @@ async def references(settings: SettingsDep) -> list[dict]:
     return await run_in_threadpool(list_norms, settings.data_dir)
 
 
-def _values(array: np.ndarray) -> list:
-    return [None if np.isnan(v) else float(v) for v in array]
-
-
 @router.get("/references/{ref_id}", response_model=ReferenceOut,
             responses={404: {"model": ErrorOut}, 422: {"model": ErrorOut}})
 async def reference(ref_id: str, settings: SettingsDep,
@@ -141,8 +137,7 @@ async def reference(ref_id: str, settings: SettingsDep,
     ref = await requested_norms(ref_id, settings.data_dir, hip, side)
     curves: dict[str, dict] = {}
     for (joint, quantity), c in ref.curves.items():
-        curves.setdefault(quantity, {})[joint] = {"unit": c.unit, "convention": c.convention, "mean": _values(c.mean),
-                                                  "sd": _values(c.sd), "n": c.n.tolist()}
+        curves.setdefault(quantity, {})[joint] = {**curve_json(c), "n": c.n.tolist()}
     return {"id": ref.id, "title": ref.title, "group": ref.group, "population": ref.population,
             "condition": ref.condition, "description": ref.description, "n": ref.n, "source": ref.source,
             "licence": ref.licence, "side": ref.side, "hip": ref.hip, "percent": ref.percent.tolist(),
