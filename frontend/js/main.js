@@ -27,6 +27,7 @@ import { renderError } from "./status.js";
 import { StickFigure } from "./stick-figure.js";
 import { SweepView } from "./sweep-view.js";
 import { renderEmpty, renderResult, traceLabels } from "./view.js";
+import { WaitIndicator } from "./wait-indicator.js";
 
 const page = {
   state: null, // from the URL once GET /api/meta has answered
@@ -45,13 +46,6 @@ let sweep;
 let atlas;
 let scenarios; // pinned scenarios, the measured gait and the moment range: decorators of the cycle plots
 let measured;
-let busySince = 0;
-let busyTimer = null;
-let slowTimer = null; // set from the start of a wait to its end (setBusy(false))
-/** A wait shorter than this (ms) neither spins the spinner nor dims the plots: no flicker on a fast answer,
- * and no animation competing with the drawing for the CPU (about a third of a redraw's browser CPU time in
- * headless Chromium, benchmarks/bench_page.py; docs/speed.md). */
-const SLOW_WAIT_MS = 300;
 
 // For tests and the curious: the state, the last result and the measured timings.
 window.pathogait = page;
@@ -66,32 +60,10 @@ function syncURL(push = false) {
   else history.replaceState(null, "", search);
 }
 
-/** The spinner turning and the plots dimmed: from SLOW_WAIT_MS into a wait. */
-function showSlowWait(on) {
-  $("busy").classList.toggle("slow", on);
-  $("plots").classList.toggle("stale", on);
-}
-
-function setBusy(busy) {
-  document.body.dataset.busy = String(busy);
-  $("busy").classList.toggle("active", busy);
-  clearInterval(busyTimer);
-  if (!busy) {
-    clearTimeout(slowTimer);
-    slowTimer = null;
-    showSlowWait(false);
-    $("busy-text").textContent = page.result ? "Up to date" : "Idle";
-    return;
-  }
-  slowTimer ??= setTimeout(() => showSlowWait(true), SLOW_WAIT_MS);
-  busySince = performance.now();
-  const tick = () => {
-    const what = page.warming ? "Preparing the simulator (first start only)…" : "Simulating…";
-    $("busy-text").textContent = `${what} ${((performance.now() - busySince) / 1000).toFixed(0)} s`;
-  };
-  tick();
-  busyTimer = setInterval(tick, 500);
-}
+const wait = new WaitIndicator({
+  waiting: () => (page.warming ? "Preparing the simulator (first start only)…" : "Simulating…"),
+  idle: () => (page.result ? "Up to date" : "Idle"),
+});
 
 /** The analysis of the model's normal gait for the state's inputs (a server-cached request), kept per body. */
 async function normalAnalysis(state) {
@@ -118,7 +90,7 @@ const refsOf = (state) => referenceCurves(state.reference, state.hip).catch(() =
 
 async function show(result, state, info) {
   const receivedAt = performance.now();
-  clearTimeout(slowTimer); // the answer is here: the drawing follows at once, without a slow-wait animation
+  wait.answered();
   page.result = result;
   page.shown = { key: simulationKey(state), label: traceLabels(state, page.presets).pathological };
   markOutdated(null);
@@ -177,7 +149,7 @@ const runner = new LatestRunner({
     renderError($("status"), error, node ? controlLabel(node) : null);
     markOutdated("the current inputs could not be simulated (see the message above)", page.shown?.label);
   },
-  onBusy: setBusy,
+  onBusy: (busy) => wait.set(busy),
 });
 
 /** The page's input an API error names (gait.speed → #gait-speed, pathology.custom.0.strength → the first
