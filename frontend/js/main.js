@@ -9,6 +9,7 @@ import { Controls } from "./controls.js";
 import { addPlotDecorator, buildPlotCards, plotTitle } from "./cycle-plots.js";
 import { $ } from "./dom.js";
 import { downloadCSV, downloadJSON, downloadPNG } from "./downloads.js";
+import { inputName, inputOfField } from "./error-input.js";
 import { FitView } from "./fit-view.js";
 import { MeasuredGait } from "./measured.js";
 import { MomentRange } from "./moment-range.js";
@@ -144,33 +145,13 @@ const runner = new LatestRunner({
   run: (state, signal) => api.simulate(simulateBody(state), signal),
   onResult: (result, state, info) => show(result, state, info),
   onError: (error) => {
-    const node = error.field ? fieldControl(error.field) : null;
-    node?.setAttribute("aria-invalid", "true");
-    renderError($("status"), error, node ? controlLabel(node) : null);
+    const input = error.field ? inputOfField(error.field) : null;
+    input?.setAttribute("aria-invalid", "true");
+    renderError($("status"), error, input ? inputName(input) : null);
     markOutdated("the current inputs could not be simulated (see the message above)", page.shown?.label);
   },
   onBusy: (busy) => wait.set(busy),
 });
-
-/** The page's input an API error names (gait.speed → #gait-speed, pathology.custom.0.strength → the first
- * modifier's value), or null when the field is none of the page's inputs. */
-function fieldControl(field) {
-  const parts = field.split(".");
-  if (parts[0] === "gait") return $(`gait-${parts[1]}`);
-  if (parts[0] === "pathology" && parts[1] === "custom" && parts.length > 2) {
-    return document.querySelectorAll(".custom-row [data-field=value]")[Number(parts[2])] || null;
-  }
-  if (parts[0] === "pathology") return $(parts[1] || "") || null;
-  if (parts[0] === "model") {
-    const last = parts.at(-1);
-    return /^\d+$/.test(last) ? $(`model-${parts.at(-2)}-${last}`) : $(`model-${last}`);
-  }
-  return { max_steps: $("max-steps"), reference: $("reference"), hip: $("hip") }[field] || null;
-}
-
-function controlLabel(node) {
-  return (node.labels?.[0]?.textContent || node.getAttribute("aria-label") || node.id).trim();
-}
 
 /**
  * An input changed: "simulate" (a new request), "view" (redraw the result shown), "url" (state only) or
