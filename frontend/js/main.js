@@ -13,6 +13,7 @@ import { inputName, inputOfField } from "./error-input.js";
 import { FitView } from "./fit-view.js";
 import { MeasuredGait } from "./measured.js";
 import { MomentRange } from "./moment-range.js";
+import { NormalGait } from "./normal-gait.js";
 import { drawnInView, resizeAll } from "./plot-base.js";
 import { LatestRunner } from "./latest.js";
 import { meta, setMeta } from "./meta.js";
@@ -21,7 +22,7 @@ import { renderPrintInputs } from "./print-sheet.js";
 import { referenceCurves } from "./reference.js";
 import { renderComparison } from "./scenario-summary.js";
 import { Scenarios } from "./scenarios.js";
-import { defaults, fromSearch, normalBody, simulateBody, simulationKey, toSearch } from "./state.js";
+import { defaults, fromSearch, simulateBody, simulationKey, toSearch } from "./state.js";
 import { markOutdated } from "./stale.js";
 import { watchOverflow } from "./scroll-hint.js";
 import { renderError } from "./status.js";
@@ -30,13 +31,14 @@ import { SweepView } from "./sweep-view.js";
 import { renderEmpty, renderResult, traceLabels } from "./view.js";
 import { WaitIndicator } from "./wait-indicator.js";
 
+const normalGait = new NormalGait();
 const page = {
   state: null, // from the URL once GET /api/meta has answered
   result: null,
   shown: null, // {key, label} of the result drawn: its simulation inputs and its name
   presets: new Map(),
-  normals: new Map(), // normalBody JSON → cycle legs of the model's normal gait
-  normalResults: new Map(), // normalBody JSON → the normal gait's analysis (About the model, its cycle)
+  normals: normalGait.cycles,
+  normalResults: normalGait.analyses,
   timings: [], // ms from a request (e.g. slider release) to every plot drawn; visibleMs: those in the window
   warming: false, // the server said "warming" at start-up and no result has come yet
   booted: false, // every part of the state (controls, sweep, atlas, scenarios) is read from the URL
@@ -66,26 +68,6 @@ const wait = new WaitIndicator({
   idle: () => (page.result ? "Up to date" : "Idle"),
 });
 
-/** The analysis of the model's normal gait for the state's inputs (a server-cached request), kept per body. */
-async function normalAnalysis(state) {
-  const key = JSON.stringify(normalBody(state));
-  if (!page.normalResults.has(key)) page.normalResults.set(key, await api.simulate(normalBody(state)));
-  return page.normalResults.get(key);
-}
-
-/** The model's normal gait for the state's gait parameters, when the simulation itself has no cycle. */
-async function fetchNormal(state) {
-  const key = JSON.stringify(normalBody(state));
-  if (!page.normals.has(key)) page.normals.set(key, (await normalAnalysis(state)).cycle?.legs || null);
-  return page.normals.get(key);
-}
-
-function rememberNormal(state, result) {
-  if (result.cycle?.normal) page.normals.set(JSON.stringify(normalBody(state)), result.cycle.normal);
-}
-
-const normalOf = (state) => page.normals.get(JSON.stringify(normalBody(state)));
-
 /** Reference curves of the state, or null if the server cannot give them. */
 const refsOf = (state) => referenceCurves(state.reference, state.hip).catch(() => null);
 
@@ -96,8 +78,8 @@ async function show(result, state, info) {
   page.shown = { key: simulationKey(state), label: traceLabels(state, page.presets).pathological };
   markOutdated(null);
   page.warming = false;
-  rememberNormal(state, result);
-  const normal = result.cycle ? null : normalOf(state);
+  normalGait.remember(state, result);
+  const normal = result.cycle ? null : normalGait.cycle(state);
   const refs = result.reference_curves ? null : await refsOf(state);
   if (page.result !== result) return;
   const drawn = renderResult(result, state, page.presets, stick, { normalCycle: normal ?? null, refs });
@@ -122,7 +104,7 @@ async function refreshAbout() {
   const isNormal = page.result && state.preset === "normal" && !state.custom.length;
   let normal = null;
   try {
-    normal = isNormal ? page.result : await normalAnalysis(state);
+    normal = isNormal ? page.result : await normalGait.analysis(state);
   } catch {
     // the panel then says that its numbers are not available
   }
@@ -132,7 +114,7 @@ async function refreshAbout() {
 /** Fetch the normal gait in the background and redraw if the result is still the one shown. */
 async function fillInNormal(result, state) {
   try {
-    const normal = await fetchNormal(state);
+    const normal = await normalGait.fetchCycle(state);
     if (page.result !== result || !normal) return;
     const refs = result.reference_curves ? null : await refsOf(state);
     await renderResult(result, state, page.presets, stick, { normalCycle: normal, refs });
@@ -181,7 +163,7 @@ function onControlChange(what, { immediate }) {
 /** A torque cap (N·m) that changes nothing yet: the largest moment of that muscle group in the model's normal
  * gait shown (moments are extensor-positive), rounded up; null without a normal gait cycle. */
 function neutralCap(joint, action, side) {
-  const normal = page.result?.cycle?.normal?.[side] || normalOf(page.state)?.[side];
+  const normal = page.result?.cycle?.normal?.[side] || normalGait.cycle(page.state)?.[side];
   const moment = normal?.[`${joint}_moment_nm`];
   if (!moment) return null;
   const sign = action === "extensor" ? 1 : -1;
@@ -209,7 +191,7 @@ function onPopState() {
 async function redraw() {
   const result = page.result;
   const refs = result.reference_curves ? null : await refsOf(page.state);
-  await renderResult(result, page.state, page.presets, stick, { normalCycle: normalOf(page.state) ?? null, refs });
+  await renderResult(result, page.state, page.presets, stick, { normalCycle: normalGait.cycle(page.state) ?? null, refs });
   await drawComparison();
 }
 
