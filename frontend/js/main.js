@@ -207,7 +207,8 @@ function onCompareChange() {
   if (page.result) redraw();
 }
 
-/** Make `state` the live scenario (a sweep point, a pinned scenario, a row of the fit) and simulate it. */
+/** Make `state` the live scenario (a sweep point, a pinned scenario, a row of the fit, an atlas cell) and simulate
+ * it. */
 function openState(state) {
   page.state = { ...page.state, ...state };
   controls.write(page.state);
@@ -321,12 +322,8 @@ async function boot() {
     getState: () => page.state,
     onOpen: (values) => {
       const next = stateAtCell(page.state, values);
-      if (!next) return false;
-      page.state = next;
-      controls.write(page.state);
-      onControlChange("simulate", { immediate: true });
-      $("plots").scrollIntoView({ behavior: "smooth" });
-      return true;
+      if (next) openState(next);
+      return Boolean(next);
     },
     onInputs: () => {
       page.state = { ...page.state, atlas: atlas.inputs() };
