@@ -170,14 +170,18 @@ function neutralCap(joint, action, side) {
   return Math.ceil(Math.max(0, ...moment.map((m) => sign * m)));
 }
 
+/** `state` written into the controls and read back from them (as they hold it), with its sweep inputs. */
+function throughControls(state) {
+  controls.write(state);
+  return { ...controls.read(state), sweep: state.sweep };
+}
+
 /** Back or Forward: show the state of that history entry. */
 function onPopState() {
   restoring = true;
   try {
-    page.state = fromSearch(location.search);
-    controls.write(page.state);
-    page.state = { ...controls.read(page.state), sweep: page.state.sweep };
-    sweep.setInputs(page.state.sweep, page.presets.get(page.state.preset)?.max_severity_pct ?? 100);
+    page.state = throughControls(fromSearch(location.search));
+    sweep.setInputs(page.state.sweep, maxSeverity(page.state));
     sweep.follow(page.state);
     applyProjector();
   } finally {
@@ -306,8 +310,7 @@ async function boot() {
   const modelFields = await modelSchema();
   controls.setModel(new ModelOptions(modelFields, () => controls.simulate(true)));
   if (!modelFields) page.state = { ...page.state, model: {} }; // this server takes none: never send them
-  controls.write(page.state);
-  page.state = { ...controls.read(page.state), sweep: page.state.sweep };
+  page.state = throughControls(page.state);
   // on a phone the comparison inputs fold away (unless set), so that the plots follow the slider closely
   const standard = defaults();
   const comparing = ["reference", "hip", "phases", "otherLeg"].some((k) => page.state[k] !== standard[k]);
