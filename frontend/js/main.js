@@ -6,10 +6,10 @@ import { api } from "./api.js";
 import { atlasFromSearch, stateAtCell, withAtlas } from "./atlas-state.js";
 import { AtlasView } from "./atlas.js";
 import { Controls } from "./controls.js";
-import { addPlotDecorator, buildPlotCards, plotTitle } from "./cycle-plots.js";
+import { addPlotDecorator, buildPlotCards } from "./cycle-plots.js";
 import { $ } from "./dom.js";
-import { downloadCSV, downloadJSON, downloadPNG } from "./downloads.js";
 import { inputName, inputOfField } from "./error-input.js";
+import { bindExportButtons } from "./export-buttons.js";
 import { FitView } from "./fit-view.js";
 import { MeasuredGait } from "./measured.js";
 import { MomentRange } from "./moment-range.js";
@@ -220,6 +220,7 @@ function openState(state) {
   $("plots").scrollIntoView({ behavior: "smooth" });
 }
 
+/** The cancel and projector buttons, the About panel opening and the window resizing. */
 function bindButtons() {
   $("cancel").addEventListener("click", () => {
     runner.cancel();
@@ -234,18 +235,6 @@ function bindButtons() {
     resizing = setTimeout(() => page.result && redraw(), 250);
   });
   $("about").addEventListener("toggle", refreshAbout);
-  $("download-json").addEventListener("click",
-    () => page.result && downloadJSON(page.state).catch((e) => renderError($("status"), e)));
-  $("download-csv").addEventListener("click", () => downloadCSV(page.state).catch((e) => renderError($("status"), e)));
-  $("copy-link").addEventListener("click", async () => {
-    try {
-      await navigator.clipboard.writeText(location.href);
-      $("copy-link").textContent = "Link copied";
-    } catch {
-      window.prompt("Copy this link:", location.href);
-    }
-    setTimeout(() => { $("copy-link").textContent = "Copy link"; }, 2000);
-  });
   $("projector").addEventListener("click", () => {
     page.state = { ...page.state, projector: !page.state.projector };
     applyProjector();
@@ -254,18 +243,6 @@ function bindButtons() {
     sweep.draw();
     requestAnimationFrame(resizeAll);
   });
-  const label = () => traceLabels(page.state, page.presets).pathological;
-  const png = (node, title, what) => downloadPNG(page.state, node, `${title} — ${label()}`, what);
-  $("png-heatmap").addEventListener("click", () => png($("plot-heatmap"), "Deviation per Rancho phase", "heatmap"));
-  $("png-sweep-gps").addEventListener("click", () => png($("plot-sweep-gps"), "Sagittal GPS vs severity", "sweep_gps"));
-  $("png-sweep-effort").addEventListener("click", () =>
-    png($("plot-sweep-effort"), "Control effort vs severity", "sweep_effort"));
-  $("png-sweep-gvs").addEventListener("click", () =>
-    png($("plot-sweep-gvs"), "GVS vs the model's normal gait, by severity", "sweep_gvs"));
-  $("png-sweep-change").addEventListener("click", () =>
-    png($("plot-sweep-change"), "Effort change from the model's normal gait, by severity", "sweep_effort_change"));
-  $("png-grf").addEventListener("click", () => png($("plot-grf"), "Normal ground reaction on the stance foot", "grf"));
-  return (spec) => png($(`plot-${spec.id}`), plotTitle(spec, page.state), spec.id);
 }
 
 function applyProjector() {
@@ -277,7 +254,9 @@ function applyProjector() {
 const maxSeverity = (state) => page.presets.get(state.preset)?.max_severity_pct ?? meta.severity.max;
 
 async function boot() {
-  buildPlotCards(bindButtons());
+  bindButtons();
+  buildPlotCards(bindExportButtons({ getState: () => page.state, hasResult: () => Boolean(page.result),
+    presets: page.presets }));
   let presets;
   let references;
   let health;
