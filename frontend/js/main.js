@@ -1,5 +1,6 @@
-// Bootstrap: load what the API accepts (GET /api/meta), presets and references, restore the state from the
-// URL, wire the controls to the simulation runner and the views.
+// The page's boot sequence and wiring: load what the API accepts (GET /api/meta), presets and references,
+// restore the state from the URL, wire the controls to the simulation runner and the views, draw each newest
+// result, and keep the URL and the history following the state.
 
 import { renderAbout } from "./about.js";
 import { api } from "./api.js";
@@ -11,20 +12,20 @@ import { $ } from "./dom.js";
 import { inputName, inputOfField } from "./error-input.js";
 import { bindExportButtons } from "./export-buttons.js";
 import { FitView } from "./fit-view.js";
+import { LatestRunner } from "./latest.js";
 import { MeasuredGait } from "./measured.js";
+import { meta, setMeta } from "./meta.js";
+import { ModelOptions, modelSchema } from "./model-options.js";
 import { MomentRange } from "./moment-range.js";
 import { NormalGait } from "./normal-gait.js";
 import { drawnInView, resizeAll } from "./plot-base.js";
-import { LatestRunner } from "./latest.js";
-import { meta, setMeta } from "./meta.js";
-import { ModelOptions, modelSchema } from "./model-options.js";
 import { renderPrintInputs } from "./print-sheet.js";
 import { referenceCurves } from "./reference.js";
 import { renderComparison } from "./scenario-summary.js";
 import { Scenarios } from "./scenarios.js";
-import { defaults, fromSearch, simulateBody, simulationKey, toSearch } from "./state.js";
-import { markOutdated } from "./stale.js";
 import { watchOverflow } from "./scroll-hint.js";
+import { markOutdated } from "./stale.js";
+import { defaults, fromSearch, simulateBody, simulationKey, toSearch } from "./state.js";
 import { renderError } from "./status.js";
 import { StickFigure } from "./stick-figure.js";
 import { SweepView } from "./sweep-view.js";
@@ -37,8 +38,8 @@ const page = {
   result: null,
   shown: null, // {key, label} of the result drawn: its simulation inputs and its name
   presets: new Map(),
-  normals: normalGait.cycles,
-  normalResults: normalGait.analyses,
+  normals: normalGait.cycles, // normalBody JSON → cycle legs of the model's normal gait
+  normalResults: normalGait.analyses, // normalBody JSON → the normal gait's analysis
   timings: [], // ms from a request (e.g. slider release) to every plot drawn; visibleMs: those in the window
   warming: false, // the server said "warming" at start-up and no result has come yet
   booted: false, // every part of the state (controls, sweep, atlas, scenarios) is read from the URL
@@ -47,7 +48,8 @@ let controls;
 let stick;
 let sweep;
 let atlas;
-let scenarios; // pinned scenarios, the measured gait and the moment range: decorators of the cycle plots
+// pinned scenarios and the measured gait: with the moment range, the decorators of the cycle plots
+let scenarios;
 let measured;
 
 // For tests and the curious: the state, the last result and the measured timings.
@@ -71,6 +73,7 @@ const wait = new WaitIndicator({
 /** Reference curves of the state, or null if the server cannot give them. */
 const refsOf = (state) => referenceCurves(state.reference, state.hip).catch(() => null);
 
+/** Draw the runner's newest answer (`result` of `state`) and record the time from its request to every plot drawn. */
 async function show(result, state, info) {
   const receivedAt = performance.now();
   wait.answered();
