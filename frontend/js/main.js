@@ -1,40 +1,45 @@
-// Bootstrap: load what the API accepts (GET /api/meta), presets and references, restore the state from the
-// URL, wire the controls to the simulation runner and the views.
+// The page's boot sequence and wiring: load what the API accepts (GET /api/meta), presets and references,
+// restore the state from the URL, wire the controls to the simulation runner and the views, draw each newest
+// result, and keep the URL and the history following the state.
 
 import { renderAbout } from "./about.js";
 import { api } from "./api.js";
 import { atlasFromSearch, stateAtCell, withAtlas } from "./atlas-state.js";
 import { AtlasView } from "./atlas.js";
 import { Controls } from "./controls.js";
-import { addPlotDecorator, buildPlotCards, plotTitle } from "./cycle-plots.js";
+import { addPlotDecorator, buildPlotCards } from "./cycle-plots.js";
 import { $ } from "./dom.js";
-import { downloadCSV, downloadJSON, downloadPNG } from "./downloads.js";
+import { inputName, inputOfField } from "./error-input.js";
+import { bindExportButtons } from "./export-buttons.js";
 import { FitView } from "./fit-view.js";
-import { MeasuredGait } from "./measured.js";
-import { MomentRange } from "./moment-range.js";
-import { drawnInView, resizeAll } from "./plot-base.js";
 import { LatestRunner } from "./latest.js";
+import { MeasuredGait } from "./measured.js";
 import { meta, setMeta } from "./meta.js";
 import { ModelOptions, modelSchema } from "./model-options.js";
+import { MomentRange } from "./moment-range.js";
+import { NormalGait } from "./normal-gait.js";
+import { drawnInView, resizeAll } from "./plot-base.js";
 import { renderPrintInputs } from "./print-sheet.js";
 import { referenceCurves } from "./reference.js";
 import { renderComparison } from "./scenario-summary.js";
 import { Scenarios } from "./scenarios.js";
-import { defaults, fromSearch, normalBody, simulateBody, simulationKey, toSearch } from "./state.js";
-import { markOutdated } from "./stale.js";
 import { watchOverflow } from "./scroll-hint.js";
+import { markOutdated } from "./stale.js";
+import { defaults, fromSearch, simulateBody, simulationKey, toSearch } from "./state.js";
 import { renderError } from "./status.js";
 import { StickFigure } from "./stick-figure.js";
 import { SweepView } from "./sweep-view.js";
 import { renderEmpty, renderResult, traceLabels } from "./view.js";
+import { WaitIndicator } from "./wait-indicator.js";
 
+const normalGait = new NormalGait();
 const page = {
   state: null, // from the URL once GET /api/meta has answered
   result: null,
   shown: null, // {key, label} of the result drawn: its simulation inputs and its name
   presets: new Map(),
-  normals: new Map(), // normalBody JSON → cycle legs of the model's normal gait
-  normalResults: new Map(), // normalBody JSON → the normal gait's analysis (About the model, its cycle)
+  normals: normalGait.cycles, // normalBody JSON → cycle legs of the model's normal gait
+  normalResults: normalGait.analyses, // normalBody JSON → the normal gait's analysis
   timings: [], // ms from a request (e.g. slider release) to every plot drawn; visibleMs: those in the window
   warming: false, // the server said "warming" at start-up and no result has come yet
   booted: false, // every part of the state (controls, sweep, atlas, scenarios) is read from the URL
@@ -43,15 +48,9 @@ let controls;
 let stick;
 let sweep;
 let atlas;
-let scenarios; // pinned scenarios, the measured gait and the moment range: decorators of the cycle plots
+// pinned scenarios and the measured gait: with the moment range, the decorators of the cycle plots
+let scenarios;
 let measured;
-let busySince = 0;
-let busyTimer = null;
-let slowTimer = null; // set from the start of a wait to its end (setBusy(false))
-/** A wait shorter than this (ms) neither spins the spinner nor dims the plots: no flicker on a fast answer,
- * and no animation competing with the drawing for the CPU (about a third of a redraw's browser CPU time in
- * headless Chromium, benchmarks/bench_page.py; docs/speed.md). */
-const SLOW_WAIT_MS = 300;
 
 // For tests and the curious: the state, the last result and the measured timings.
 window.pathogait = page;
@@ -66,65 +65,24 @@ function syncURL(push = false) {
   else history.replaceState(null, "", search);
 }
 
-/** The spinner turning and the plots dimmed: from SLOW_WAIT_MS into a wait. */
-function showSlowWait(on) {
-  $("busy").classList.toggle("slow", on);
-  $("plots").classList.toggle("stale", on);
-}
-
-function setBusy(busy) {
-  document.body.dataset.busy = String(busy);
-  $("busy").classList.toggle("active", busy);
-  clearInterval(busyTimer);
-  if (!busy) {
-    clearTimeout(slowTimer);
-    slowTimer = null;
-    showSlowWait(false);
-    $("busy-text").textContent = page.result ? "Up to date" : "Idle";
-    return;
-  }
-  slowTimer ??= setTimeout(() => showSlowWait(true), SLOW_WAIT_MS);
-  busySince = performance.now();
-  const tick = () => {
-    const what = page.warming ? "Preparing the simulator (first start only)…" : "Simulating…";
-    $("busy-text").textContent = `${what} ${((performance.now() - busySince) / 1000).toFixed(0)} s`;
-  };
-  tick();
-  busyTimer = setInterval(tick, 500);
-}
-
-/** The analysis of the model's normal gait for the state's inputs (a server-cached request), kept per body. */
-async function normalAnalysis(state) {
-  const key = JSON.stringify(normalBody(state));
-  if (!page.normalResults.has(key)) page.normalResults.set(key, await api.simulate(normalBody(state)));
-  return page.normalResults.get(key);
-}
-
-/** The model's normal gait for the state's gait parameters, when the simulation itself has no cycle. */
-async function fetchNormal(state) {
-  const key = JSON.stringify(normalBody(state));
-  if (!page.normals.has(key)) page.normals.set(key, (await normalAnalysis(state)).cycle?.legs || null);
-  return page.normals.get(key);
-}
-
-function rememberNormal(state, result) {
-  if (result.cycle?.normal) page.normals.set(JSON.stringify(normalBody(state)), result.cycle.normal);
-}
-
-const normalOf = (state) => page.normals.get(JSON.stringify(normalBody(state)));
+const wait = new WaitIndicator({
+  waiting: () => (page.warming ? "Preparing the simulator (first start only)…" : "Simulating…"),
+  idle: () => (page.result ? "Up to date" : "Idle"),
+});
 
 /** Reference curves of the state, or null if the server cannot give them. */
 const refsOf = (state) => referenceCurves(state.reference, state.hip).catch(() => null);
 
+/** Draw the runner's newest answer (`result` of `state`) and record the time from its request to every plot drawn. */
 async function show(result, state, info) {
   const receivedAt = performance.now();
-  clearTimeout(slowTimer); // the answer is here: the drawing follows at once, without a slow-wait animation
+  wait.answered();
   page.result = result;
   page.shown = { key: simulationKey(state), label: traceLabels(state, page.presets).pathological };
   markOutdated(null);
   page.warming = false;
-  rememberNormal(state, result);
-  const normal = result.cycle ? null : normalOf(state);
+  normalGait.remember(state, result);
+  const normal = result.cycle ? null : normalGait.cycle(state);
   const refs = result.reference_curves ? null : await refsOf(state);
   if (page.result !== result) return;
   const drawn = renderResult(result, state, page.presets, stick, { normalCycle: normal ?? null, refs });
@@ -149,7 +107,7 @@ async function refreshAbout() {
   const isNormal = page.result && state.preset === "normal" && !state.custom.length;
   let normal = null;
   try {
-    normal = isNormal ? page.result : await normalAnalysis(state);
+    normal = isNormal ? page.result : await normalGait.analysis(state);
   } catch {
     // the panel then says that its numbers are not available
   }
@@ -159,7 +117,7 @@ async function refreshAbout() {
 /** Fetch the normal gait in the background and redraw if the result is still the one shown. */
 async function fillInNormal(result, state) {
   try {
-    const normal = await fetchNormal(state);
+    const normal = await normalGait.fetchCycle(state);
     if (page.result !== result || !normal) return;
     const refs = result.reference_curves ? null : await refsOf(state);
     await renderResult(result, state, page.presets, stick, { normalCycle: normal, refs });
@@ -172,33 +130,13 @@ const runner = new LatestRunner({
   run: (state, signal) => api.simulate(simulateBody(state), signal),
   onResult: (result, state, info) => show(result, state, info),
   onError: (error) => {
-    const node = error.field ? fieldControl(error.field) : null;
-    node?.setAttribute("aria-invalid", "true");
-    renderError($("status"), error, node ? controlLabel(node) : null);
+    const input = error.field ? inputOfField(error.field) : null;
+    input?.setAttribute("aria-invalid", "true");
+    renderError($("status"), error, input ? inputName(input) : null);
     markOutdated("the current inputs could not be simulated (see the message above)", page.shown?.label);
   },
-  onBusy: setBusy,
+  onBusy: (busy) => wait.set(busy),
 });
-
-/** The page's input an API error names (gait.speed → #gait-speed, pathology.custom.0.strength → the first
- * modifier's value), or null when the field is none of the page's inputs. */
-function fieldControl(field) {
-  const parts = field.split(".");
-  if (parts[0] === "gait") return $(`gait-${parts[1]}`);
-  if (parts[0] === "pathology" && parts[1] === "custom" && parts.length > 2) {
-    return document.querySelectorAll(".custom-row [data-field=value]")[Number(parts[2])] || null;
-  }
-  if (parts[0] === "pathology") return $(parts[1] || "") || null;
-  if (parts[0] === "model") {
-    const last = parts.at(-1);
-    return /^\d+$/.test(last) ? $(`model-${parts.at(-2)}-${last}`) : $(`model-${last}`);
-  }
-  return { max_steps: $("max-steps"), reference: $("reference"), hip: $("hip") }[field] || null;
-}
-
-function controlLabel(node) {
-  return (node.labels?.[0]?.textContent || node.getAttribute("aria-label") || node.id).trim();
-}
 
 /**
  * An input changed: "simulate" (a new request), "view" (redraw the result shown), "url" (state only) or
@@ -228,21 +166,25 @@ function onControlChange(what, { immediate }) {
 /** A torque cap (N·m) that changes nothing yet: the largest moment of that muscle group in the model's normal
  * gait shown (moments are extensor-positive), rounded up; null without a normal gait cycle. */
 function neutralCap(joint, action, side) {
-  const normal = page.result?.cycle?.normal?.[side] || normalOf(page.state)?.[side];
+  const normal = page.result?.cycle?.normal?.[side] || normalGait.cycle(page.state)?.[side];
   const moment = normal?.[`${joint}_moment_nm`];
   if (!moment) return null;
   const sign = action === "extensor" ? 1 : -1;
   return Math.ceil(Math.max(0, ...moment.map((m) => sign * m)));
 }
 
+/** `state` written into the controls and read back from them (as they hold it), with its sweep inputs. */
+function throughControls(state) {
+  controls.write(state);
+  return { ...controls.read(state), sweep: state.sweep };
+}
+
 /** Back or Forward: show the state of that history entry. */
 function onPopState() {
   restoring = true;
   try {
-    page.state = fromSearch(location.search);
-    controls.write(page.state);
-    page.state = { ...controls.read(page.state), sweep: page.state.sweep };
-    sweep.setInputs(page.state.sweep, page.presets.get(page.state.preset)?.max_severity_pct ?? 100);
+    page.state = throughControls(fromSearch(location.search));
+    sweep.setInputs(page.state.sweep, maxSeverity(page.state));
     sweep.follow(page.state);
     applyProjector();
   } finally {
@@ -256,7 +198,7 @@ function onPopState() {
 async function redraw() {
   const result = page.result;
   const refs = result.reference_curves ? null : await refsOf(page.state);
-  await renderResult(result, page.state, page.presets, stick, { normalCycle: normalOf(page.state) ?? null, refs });
+  await renderResult(result, page.state, page.presets, stick, { normalCycle: normalGait.cycle(page.state) ?? null, refs });
   await drawComparison();
 }
 
@@ -272,7 +214,8 @@ function onCompareChange() {
   if (page.result) redraw();
 }
 
-/** Make `state` the live scenario (a sweep point, a pinned scenario, a row of the fit) and simulate it. */
+/** Make `state` the live scenario (a sweep point, a pinned scenario, a row of the fit, an atlas cell) and simulate
+ * it. */
 function openState(state) {
   page.state = { ...page.state, ...state };
   controls.write(page.state);
@@ -280,6 +223,7 @@ function openState(state) {
   $("plots").scrollIntoView({ behavior: "smooth" });
 }
 
+/** The cancel and projector buttons, the About panel opening and the window resizing. */
 function bindButtons() {
   $("cancel").addEventListener("click", () => {
     runner.cancel();
@@ -294,18 +238,6 @@ function bindButtons() {
     resizing = setTimeout(() => page.result && redraw(), 250);
   });
   $("about").addEventListener("toggle", refreshAbout);
-  $("download-json").addEventListener("click",
-    () => page.result && downloadJSON(page.state).catch((e) => renderError($("status"), e)));
-  $("download-csv").addEventListener("click", () => downloadCSV(page.state).catch((e) => renderError($("status"), e)));
-  $("copy-link").addEventListener("click", async () => {
-    try {
-      await navigator.clipboard.writeText(location.href);
-      $("copy-link").textContent = "Link copied";
-    } catch {
-      window.prompt("Copy this link:", location.href);
-    }
-    setTimeout(() => { $("copy-link").textContent = "Copy link"; }, 2000);
-  });
   $("projector").addEventListener("click", () => {
     page.state = { ...page.state, projector: !page.state.projector };
     applyProjector();
@@ -314,18 +246,6 @@ function bindButtons() {
     sweep.draw();
     requestAnimationFrame(resizeAll);
   });
-  const label = () => traceLabels(page.state, page.presets).pathological;
-  const png = (node, title, what) => downloadPNG(page.state, node, `${title} — ${label()}`, what);
-  $("png-heatmap").addEventListener("click", () => png($("plot-heatmap"), "Deviation per Rancho phase", "heatmap"));
-  $("png-sweep-gps").addEventListener("click", () => png($("plot-sweep-gps"), "Sagittal GPS vs severity", "sweep_gps"));
-  $("png-sweep-effort").addEventListener("click", () =>
-    png($("plot-sweep-effort"), "Control effort vs severity", "sweep_effort"));
-  $("png-sweep-gvs").addEventListener("click", () =>
-    png($("plot-sweep-gvs"), "GVS vs the model's normal gait, by severity", "sweep_gvs"));
-  $("png-sweep-change").addEventListener("click", () =>
-    png($("plot-sweep-change"), "Effort change from the model's normal gait, by severity", "sweep_effort_change"));
-  $("png-grf").addEventListener("click", () => png($("plot-grf"), "Normal ground reaction on the stance foot", "grf"));
-  return (spec) => png($(`plot-${spec.id}`), plotTitle(spec, page.state), spec.id);
 }
 
 function applyProjector() {
@@ -337,7 +257,9 @@ function applyProjector() {
 const maxSeverity = (state) => page.presets.get(state.preset)?.max_severity_pct ?? meta.severity.max;
 
 async function boot() {
-  buildPlotCards(bindButtons());
+  bindButtons();
+  buildPlotCards(bindExportButtons({ getState: () => page.state, hasResult: () => Boolean(page.result),
+    presets: page.presets }));
   let presets;
   let references;
   let health;
@@ -370,8 +292,7 @@ async function boot() {
   const modelFields = await modelSchema();
   controls.setModel(new ModelOptions(modelFields, () => controls.simulate(true)));
   if (!modelFields) page.state = { ...page.state, model: {} }; // this server takes none: never send them
-  controls.write(page.state);
-  page.state = { ...controls.read(page.state), sweep: page.state.sweep };
+  page.state = throughControls(page.state);
   // on a phone the comparison inputs fold away (unless set), so that the plots follow the slider closely
   const standard = defaults();
   const comparing = ["reference", "hip", "phases", "otherLeg"].some((k) => page.state[k] !== standard[k]);
@@ -386,12 +307,8 @@ async function boot() {
     getState: () => page.state,
     onOpen: (values) => {
       const next = stateAtCell(page.state, values);
-      if (!next) return false;
-      page.state = next;
-      controls.write(page.state);
-      onControlChange("simulate", { immediate: true });
-      $("plots").scrollIntoView({ behavior: "smooth" });
-      return true;
+      if (next) openState(next);
+      return Boolean(next);
     },
     onInputs: () => {
       page.state = { ...page.state, atlas: atlas.inputs() };
