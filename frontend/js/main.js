@@ -179,17 +179,19 @@ function throughControls(state) {
   return { ...controls.read(state), sweep: state.sweep };
 }
 
-/** Back or Forward: show the state of that history entry. */
+/** Back or Forward: show the controls of that history entry (each deliberate change is one). The atlas inputs and
+ * the pinned scenarios are not history steps: they stay as the page has them, and the URL says so again. */
 function onPopState() {
   restoring = true;
   try {
-    page.state = throughControls(fromSearch(location.search));
+    page.state = { ...throughControls(fromSearch(location.search)), atlas: page.state.atlas };
     sweep.setInputs(page.state.sweep, maxSeverity(page.state));
     sweep.follow(page.state);
     applyProjector();
   } finally {
     restoring = false;
   }
+  syncURL();
   if (page.shown?.key !== simulationKey(page.state)) runner.schedule(page.state, { immediate: true });
   else if (page.result) redraw();
 }

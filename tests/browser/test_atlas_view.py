@@ -84,3 +84,23 @@ def test_a_gain_cell_opens_with_its_gain_and_the_atlas_carries_the_model(page, s
     job = r.json()
     page.request.delete(f"{server}/api/atlas/{job['id']}")
     assert page.errors == [], page.errors
+
+
+def test_back_keeps_the_atlas_inputs_and_the_pins(page, server):
+    # Back undoes a control change; the atlas inputs and the pinned scenarios are not history steps: both stay
+    # on the page and in its URL (they were lost from the state and the URL before)
+    open_dashboard(page, server, QUERY)
+    page.click("#pin")
+    page.wait_for_function("location.search.includes('pin=')")
+    atlas_before = page_state(page)["atlas"]
+    renders = int(page.get_attribute("body", "data-renders"))
+    page.select_option("#preset", "myelodysplasia")
+    wait_rendered(page, renders + 1, timeout=120_000)
+    page.go_back()
+    page.wait_for_function("document.getElementById('preset').value === 'poliomyelitis'")
+    page.wait_for_function("location.search.includes('at_x=')")
+    state = page_state(page)
+    assert state["preset"] == "poliomyelitis" and state["atlas"] == atlas_before
+    assert "at_x=severity" in page.url and "at_y=speed" in page.url and "at_m=walking" in page.url
+    assert "pin=" in page.url and page.input_value("#atlas-y-hi") == "1.6"
+    assert page.errors == [], page.errors
