@@ -197,9 +197,12 @@ def newton_solve(jac, c, a, piv, b, r):
 
 
 @jit
-def corrector(t_new, y_pred, c, psi, jac, a, piv, rtol, atol, tol, p, w, lim, ws, cmd, app, y, d, dy, f, r, stats):
+def corrector(t_new, y_pred, c, psi, jac, a, piv, rtol, atol, tol, p, w, lim, ws, cmd, app, y, d, dy, f, r, rate,
+              stats):
     """Modified Newton iteration for y = y_pred + d, d − c f(t_new, y) + ψ = 0 (jac, a, piv: newton_matrix's;
-    r (5,): scratch). Returns the iterations used, or −(iterations) when it did not converge (rate ≥ 1 or too
+    r (5,): scratch). rate (1,): the contraction rate measured with the same matrix on an earlier step (< 0:
+    none yet), with which the first iterate can pass the convergence test (as in CVODE); updated with the rate
+    measured here. Returns the iterations used, or −(iterations) when it did not converge (rate ≥ 1 or too
     slow to reach tol, or a failed evaluation)."""
     for i in range(10):
         y[i], d[i] = y_pred[i], 0.0
@@ -212,13 +215,14 @@ def corrector(t_new, y_pred, c, psi, jac, a, piv, rtol, atol, tol, p, w, lim, ws
             dy[i] = c * f[i] - psi[i] - d[i]
         newton_solve(jac, c, a, piv, dy, r)
         dy_norm = rms_scaled(dy, y_pred, rtol, atol)
-        rate = dy_norm / dy_norm_old if dy_norm_old > 0.0 else -1.0
-        if rate >= 0.0 and (rate >= 1.0 or rate ** (NEWTON_MAXITER - k) / (1.0 - rate) * dy_norm > tol):
-            return -(k + 1)
+        if dy_norm_old > 0.0:
+            rate[0] = dy_norm / dy_norm_old
+            if rate[0] >= 1.0 or rate[0] ** (NEWTON_MAXITER - k) / (1.0 - rate[0]) * dy_norm > tol:
+                return -(k + 1)
         for i in range(10):
             y[i] += dy[i]
             d[i] += dy[i]
-        if dy_norm == 0.0 or (rate >= 0.0 and rate / (1.0 - rate) * dy_norm < tol):
+        if dy_norm == 0.0 or (0.0 <= rate[0] < 1.0 and rate[0] / (1.0 - rate[0]) * dy_norm < tol):
             return k + 1
         dy_norm_old = dy_norm
     return -NEWTON_MAXITER
@@ -229,13 +233,11 @@ def store_segment(seg, n, t, h, d, order):
     """Segment n of the store (t_old, h, y_old, Q) from the differences d just updated at t + h: the
     interpolant Σ_k D_k Π_{m<k} (σ + m − 1)/(m + 1) in powers of σ = (t' − t)/h (y_old + h Σ_c Q_c σ^(c+1))."""
     seg[0][n], seg[1][n] = t, h
+    inv_h = 1.0 / h
     for i in range(10):
-        y0 = 0.0
-        for k in range(order + 1):
-            y0 += d[k, i] * PC[k, 0]
-        seg[2][n, i] = y0
+        seg[2][n, i] = d[0, i] - d[1, i]  # PC[k, 0] is 1, −1, 0, … (σ = 0 is the point before)
         for c in range(1, MAX_ORDER + 1):
             acc = 0.0
-            for k in range(order + 1):
+            for k in range(c, order + 1):  # PC[k, c] = 0 for c > k
                 acc += d[k, i] * PC[k, c]
-            seg[3][n, i, c - 1] = acc / h
+            seg[3][n, i, c - 1] = acc * inv_h
