@@ -11,7 +11,6 @@ from pathogait.analysis.request import AnalysisRequest
 from pathogait.control.constraints import ConstraintTargets
 from pathogait.control.sliding_mode import ControllerGains
 from pathogait.engine.compiled import bdf
-from pathogait.engine.compiled import ode as fast_ode
 from pathogait.engine.compiled import step as fast
 from pathogait.engine.options import SimulationOptions
 from pathogait.engine.walk import simulate
@@ -56,18 +55,6 @@ def test_stored_segment_is_the_interpolant_through_the_last_points(order):
     sigma = np.linspace(0.0, 1.0, 7)
     dense = seg[2][0] + h * np.stack([seg[3][0] @ s ** np.arange(1, bdf.MAX_ORDER + 1) for s in sigma])
     np.testing.assert_allclose(dense, _poly(coef, t_n - h + sigma * h), rtol=1e-9, atol=1e-12)
-
-
-@pytest.mark.parametrize("order", range(1, bdf.MAX_ORDER + 1))
-def test_restart_after_a_kink_takes_the_differences_of_its_equal_steps(order):
-    coef, t_n, h = RNG.normal(size=(order + 1, 10)), 0.3, 0.01
-    values = _poly(coef, t_n - h * np.arange(order + 1))  # newest first
-    d, state = np.full((bdf.MAX_ORDER + 3, 10), np.nan), np.zeros(15)
-    state[12] = h
-    fast_ode._restart_bdf(values[::-1].copy(), order, d, state)  # pts: oldest first
-    np.testing.assert_allclose(d[:order + 1], _differences(values, order), rtol=1e-12, atol=1e-12)
-    assert not d[order + 1:order + 3].any()
-    assert (state[1], state[9], state[10], state[3]) == (h, order, 0, fast_ode.RUNNING)
 
 
 def test_lu_solves_like_numpy():

@@ -161,25 +161,3 @@ def test_watch_step_keeps_a_margin_from_dipping_below_zero_within_one_step():
     h = fast_ode._watch_step(state, times[2], margins[2])
     assert h == pytest.approx(np.sqrt(2 * margins[2] / curvature), rel=1e-9)
     assert curvature * h**2 / 8 <= 0.25 * margins[2]  # the largest dip within the step: a quarter of the margin
-
-
-@pytest.mark.parametrize("limits", [LIMITED, TorqueLimits.unlimited()])
-def test_pieces_code_stays_exactly_where_the_limits_and_the_boundary_layer_are_affine(limits):
-    # between two states of the same code the applied torques and sat(s/Φ) are affine along the segment (the
-    # right-hand side's nonsmooth terms are smooth there); between codes that differ, some are not
-    lim, w = np.array(limits, dtype=float), np.zeros(fk.W_SIZE)
-    w[fk.PHI], w[fk.UNLIMITED] = 0.5, float((lim[:2] == 1.0).all() and np.isinf(lim[2:]).all())
-
-    def terms(cmd, s):
-        return np.concatenate([apply_limits(cmd, limits), np.clip(s / w[fk.PHI], -1.0, 1.0)])
-
-    same = 0
-    for _ in range(3000):
-        (cmd_a, cmd_b), (s_a, s_b) = RNG.normal(0.0, 40.0, size=(2, 5)), RNG.normal(0.0, 0.6, size=(2, 5))
-        cmd_b, s_b = cmd_a + 0.05 * cmd_b, s_a + 0.05 * s_b  # near neighbours: mostly the same pieces
-        mid = terms((cmd_a + cmd_b) / 2, (s_a + s_b) / 2)
-        affine = np.allclose(mid, (terms(cmd_a, s_a) + terms(cmd_b, s_b)) / 2, rtol=0.0, atol=1e-9)
-        equal = fk.pieces(cmd_a, s_a, w, lim) == fk.pieces(cmd_b, s_b, w, lim)
-        assert affine == equal
-        same += equal
-    assert 300 < same < 2700  # both cases met

@@ -231,26 +231,6 @@ def accelerations(t, x, p, w, lim, ws, cmd, app, out, at, with_torque):
 
 
 @jit
-def pieces(cmd, s, w, lim):
-    """Which piece of the right-hand side's piecewise-smooth terms the last evaluation was on (its commanded
-    torques cmd (N m) and s = q̇ − q̇r), as one integer-valued code: per joint, sat(s/Φ) below, inside or above
-    the boundary layer and, with muscle limits, apply_limits' piece (a torque ≤ 0 uncapped, > 0 uncapped where
-    the strength kept differs by sign, or a cap binding). The right-hand side is smooth while the code stays;
-    where it changes, its derivative jumps (a kink)."""
-    code = 0.0
-    for i in range(5):
-        piece = 0 if s[i] < -w[PHI] else (2 if s[i] > w[PHI] else 1)
-        if w[UNLIMITED] == 0.0:
-            t = cmd[i]
-            if t > 0.0:
-                piece += 6 if t * lim[0, i] > lim[2, i] else (3 if lim[0, i] != lim[1, i] else 0)
-            elif t * lim[1, i] < -lim[3, i]:
-                piece += 6
-        code = 9.0 * code + piece
-    return code
-
-
-@jit
 def torque_margin(cmd, lim):
     """How far (N m) the commanded torques cmd (5,) are from a muscle limit that would change them. A torque
     passes unchanged inside (lo, hi): hi is 0 where less than full strength is kept for positive torques, else

@@ -31,7 +31,6 @@ from pathogait.engine.compiled.kernel import (
     jit_nrt,
     limit_margin,
     numba,
-    pieces,
     rhs,
     start_errors,
     surface_state,
@@ -69,9 +68,6 @@ Q_SIZE = bdf.MAX_ORDER  # dense-output coefficients per component: quartic (Dorm
 EPS = float(np.finfo(float).eps)
 MAX_SEGMENTS = 1_000_000  # accepted steps before giving up (the scipy engine has no such limit)
 REACHED_END, EVENT, STEP_TOO_SMALL, SINGULAR, TOO_MANY_STEPS, RUNNING = 0, 1, -1, -2, -3, 2  # statuses
-KINK, FILLED = 3, 4  # _integrate's own: BDF met a kink; Dormand–Prince has filled BDF's differences after it
-# BDF's order on restarting after a kink, from that many equal Dormand–Prince steps past it (_fill_point)
-RESTART_ORDER = 4
 LIMIT_BINDS = 5  # the event after simulate's five: a muscle limit starts to bind (watched on the sliding surface)
 SURFACE_REGAINED = 6  # no limit binds and s is within the tolerances (watched in the full state)
 
@@ -236,34 +232,26 @@ def _integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, 
     g, g_new, g_try = vec[4], vec[5], vec[6]
     seg = (np.empty(256), np.empty(256), np.empty((256, 10)), np.empty((256, 10, Q_SIZE)))
     # t, h_abs, number of segments, status, first event, _watch_step's history (4), BDF order and equal steps
-    # (or equal Dormand–Prince steps after a kink), the pieces code at t, and the latter's step and its cap
-    state = np.full(15, np.nan)
-    pts = np.empty((bdf.MAX_ORDER + 1, 10))  # the states after those equal steps
+    state = np.full(11, np.nan)
     use_bdf = use_bdf and not surface
     _start(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws, cmd, app, kst, y, y_new, x,
            g, state, scratch, 1 if use_bdf else 4)
     if use_bdf:
         # differences (8, 10); J; LU of the Newton matrix's Schur complement; pivots; R and R U; spare
-        # differences; seven vectors; the corrector's contraction rate with the current matrix
+        # differences; seven vectors; the corrector's contraction rate with the current matrix and step
         bd = (np.zeros((bdf.MAX_ORDER + 3, 10)), np.empty((10, 10)), np.empty((5, 5)), np.empty(5),
               np.empty((2, bdf.MAX_ORDER + 1, bdf.MAX_ORDER + 1)), np.empty((bdf.MAX_ORDER + 1, 10)),
               np.empty((7, 10)), np.full(1, -1.0))
         if state[3] == RUNNING:
             _start_bdf(t0, y, kst[0], p, w, lim, ws, cmd, app, stats, state, bd)
-    filling = False
-    while state[3] in (RUNNING, KINK, FILLED):
-        if state[3] == KINK:  # Dormand–Prince across the kink and on until BDF's differences are filled
-            filling = _start_fill(y, p, w, lim, ws, cmd, app, kst[0], stats, state, pts)
-        elif state[3] == FILLED:
-            _restart_bdf(pts, RESTART_ORDER, bd[0], state)
-            filling = False
+    while state[3] == RUNNING:
         seg = _grow(seg, int(state[2]))
-        if use_bdf and not filling:
+        if use_bdf:
             _advance_bdf(t_max, h_max, rtol, atol, p, w, lim, ev, watch, stats, ws, cmd, app, y, y_new, x, y_end, g,
                          g_new, g_try, seg, state, scratch, bd)
         else:
             _advance(t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws, cmd, app, kst, y, y_new,
-                     x, y_end, g, g_new, g_try, seg, state, scratch, RESTART_ORDER if filling else 0, pts)
+                     x, y_end, g, g_new, g_try, seg, state, scratch)
     t, n, status, first = state[0], int(state[2]), int(state[3]), int(state[4])
     if n == 0:
         return status, first, t, x0.copy(), n, seg  # a limit binds at t0 (or the start failed)
@@ -315,10 +303,9 @@ def _start(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stat
 
 @jit
 def _advance(t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws, cmd, app, kst, y, y_new, x, y_end,
-             g, g_new, g_try, seg, state, scratch, fill, pts):
+             g, g_new, g_try, seg, state, scratch):
     """Accepted steps until an event, t_max, a failure or a full segment store; state (t, h_abs, segments,
-    status, first event) carries over between calls. fill > 0 (full state only): the steps after a kink that
-    fill BDF's differences of that order (_fill_point; status FILLED when done), states in pts."""
+    status, first event) carries over between calls."""
     dim = 5 if surface else 10
     t, h_abs, n = state[0], state[1], int(state[2])
     while n < seg[0].size:
@@ -327,7 +314,7 @@ def _advance(t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws,
         if watch and surface:
             h_abs = min(h_abs, _watch_step(state, t, g[LIMIT_BINDS]))
         h_abs = max(h_abs, min_step)
-        h_try, rejected = h_abs, False
+        rejected = False
         while True:  # attempts at one step
             if h_abs < min_step:
                 state[3] = STEP_TOO_SMALL
@@ -384,79 +371,18 @@ def _advance(t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, stats, ws,
         if t >= t_max:
             state[3] = REACHED_END
             break
-        if fill:
-            equal = not rejected and h_try == state[12] and t + h_try < t_max
-            if _fill_point(fill, y, h_abs, equal, pieces(cmd, ws[kernel.WS_S], w, lim), state, pts):
-                state[3] = FILLED
-                break
-            h_abs = state[12]
     state[0], state[1], state[2] = t, h_abs, n
-
-
-@jit
-def _fill_point(order, y, h_next, equal, code, state, pts):
-    """After a Dormand–Prince step to y past a kink (its controller proposes h_next; equal: it was taken at
-    the run's step state[12] unrejected): count it into the run of equal steps since the last change of the
-    pieces code (state[11] holds the code before it, state[13] the run's cap, BDF's step at the kink), or start a
-    new run there. A run is kept while the controller allows its step and restarts, at the step it allows, when
-    not. True when the run holds order steps: pts[0..order] are then BDF's points."""
-    count = int(state[10]) + 1 if equal and code == state[11] else 0
-    state[11] = code
-    for i in range(10):
-        pts[count, i] = y[i]
-    if count >= order:
-        return True
-    if count == 0 or h_next < state[12]:
-        state[12] = min(h_next, state[13])
-        count = 0
-        for i in range(10):
-            pts[0, i] = y[i]
-    state[10] = count
-    return False
-
-
-@jit
-def _start_fill(y, p, w, lim, ws, cmd, app, f, stats, state, pts):
-    """Hand over from BDF at a kink: Dormand–Prince from (state[0], y) with f (its first stage) = f there,
-    steps of at most BDF's (state[1]), y the first of pts. True (filling) unless the evaluation fails (status
-    SINGULAR)."""
-    stats[0] += 1
-    if not rhs(state[0], y, p, w, lim, ws, cmd, app, f):
-        state[3] = SINGULAR
-        return False
-    for i in range(10):
-        pts[0, i] = y[i]
-    state[3], state[10], state[12], state[13] = RUNNING, 0.0, state[1], state[1]
-    return True
-
-
-@jit
-def _restart_bdf(pts, order, d, state):
-    """BDF's differences at the order from the states pts[0..order] of equal steps state[12]: the backward
-    differences ∇ʲ y of the last (rows order + 1, order + 2 zero: refilled by its first steps)."""
-    for i in range(10):
-        d[0, i] = pts[order, i]
-        for level in range(1, order + 1):  # pts[m] ← ∇^level y_m, in place (pts is spent)
-            for m in range(order, level - 1, -1):
-                pts[m, i] -= pts[m - 1, i]
-            d[level, i] = pts[order, i]
-        d[order + 1, i] = d[order + 2, i] = 0.0
-    state[1], state[9], state[10], state[3] = state[12], order, 0.0, RUNNING
 
 
 @jit
 def _start_bdf(t0, y, f0, p, w, lim, ws, cmd, app, stats, state, bd):
     """BDF's start at (t0, y) with f0 = f(t0, y) and the first step h = state[1]: order 1, differences
-    D0 = y, D1 = h f0, the Jacobian there, and the pieces code (kernel.pieces) there into state[11]."""
+    D0 = y, D1 = h f0, and the Jacobian there."""
     d, jac, vec = bd[0], bd[1], bd[6]
     for i in range(10):
         d[0, i], d[1, i] = y[i], state[1] * f0[i]
     state[9], state[10] = 1.0, 0.0
-    stats[0] += 11
-    if not rhs(t0, y, p, w, lim, ws, cmd, app, vec[5]):
-        state[3] = SINGULAR
-        return
-    state[11] = pieces(cmd, ws[kernel.WS_S], w, lim)
+    stats[0] += 10
     if not bdf.jacobian(t0, y, f0, p, w, lim, ws, cmd, app, jac, vec[5], vec[6]):
         state[3] = SINGULAR
 
@@ -517,10 +443,6 @@ def _advance_bdf(t_max, h_max, rtol, atol, p, w, lim, ev, watch, stats, ws, cmd,
                 jac_current, lu_ok = True, False
             if state[3] != RUNNING:
                 break
-            code = pieces(cmd, ws[kernel.WS_S], w, lim)  # of the corrector's last evaluation, near y_new
-            if code != state[11]:  # a kink within the step: Dormand–Prince from t (_start_fill)
-                state[3] = KINK
-                break
             if iters <= 0:
                 h_abs *= 0.5
                 bdf.change_spacing(d_, order, 0.5, mats, tmp)
@@ -567,7 +489,6 @@ def _advance_bdf(t_max, h_max, rtol, atol, p, w, lim, ev, watch, stats, ws, cmd,
         if regained:
             state[3], state[4] = EVENT, SURFACE_REGAINED
             break
-        state[11] = code
         _copy(g_new, g, LIMIT_BINDS)
         if t >= t_max:
             state[3] = REACHED_END
