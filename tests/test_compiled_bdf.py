@@ -11,6 +11,7 @@ from pathogait.analysis.request import AnalysisRequest
 from pathogait.control.constraints import ConstraintTargets
 from pathogait.control.sliding_mode import ControllerGains
 from pathogait.engine.compiled import bdf
+from pathogait.engine.compiled import kernel as fk
 from pathogait.engine.compiled import step as fast
 from pathogait.engine.options import SimulationOptions
 from pathogait.engine.walk import simulate
@@ -77,6 +78,42 @@ def test_newton_solve_is_that_of_the_full_newton_matrix():
     assert bdf.newton_matrix(jac, c, a, piv)
     bdf.newton_solve(jac, c, a, piv, x, r)
     np.testing.assert_allclose(x, np.linalg.solve(np.eye(10) - c * jac, b), rtol=1e-10)
+
+
+@needs_numba
+def test_corrector_converges_in_one_iteration_with_the_rate_of_an_equal_step():
+    # one backward-Euler step (order 1, h = 0.1 ms) of a limited step's full state from its start
+    modifier, gait = _myelodysplasia(100.0)
+    x0 = simulate(gait, modifier=modifier, options=SimulationOptions(max_steps=1)).step_starts[0]
+    targets = ConstraintTargets.for_step(gait, modifier.knee_bias("right", gait.knee_bias_rad))
+    p, lim = np.array(BipedParameters().vector), np.array(modifier.torque_limits("right"), dtype=float)
+    w, ws = fast.step_constants(targets, ControllerGains(), False), fk.workspace()
+    fk.start_errors(x0, p, w, ws)
+    cmd, app, f0, jac = np.empty(5), np.empty(5), np.empty(10), np.empty((10, 10))
+    assert fk.rhs(0.0, x0, p, w, lim, ws, cmd, app, f0)
+    assert bdf.jacobian(0.0, x0, f0, p, w, lim, ws, cmd, app, jac, np.empty(10), np.empty(10))
+    h = 1e-4
+    c, y_pred, psi = h / bdf.ALPHA[1], x0 + h * f0, -h * f0 / bdf.ALPHA[1]  # ψ = γ₁ D₁ / α₁, D₁ = h f0
+    a, piv = np.empty((5, 5)), np.empty(5)
+    assert bdf.newton_matrix(jac, c, a, piv)
+
+    def correct(y_pred, psi, rate):
+        y, work = np.empty(10), [np.empty(10) for _ in range(3)]
+        iters = bdf.corrector(h, y_pred, c, psi, jac, a, piv, 1e-9, 1e-10, bdf.NEWTON_TOL, p, w, lim, ws, cmd, app,
+                              y, *work, np.empty(5), rate, np.zeros(2, dtype=np.int64))
+        return iters, y
+
+    rate = np.full(1, -1.0)
+    iters, y = correct(y_pred, psi, rate)
+    assert iters >= 2 and 0.0 < rate[0] < 1.0  # no rate known: at least two iterates, and one measured
+    # the same equation predicted at its solution (as BDF's predictor comes close on a smooth stretch): without
+    # a rate still two iterates, with the one just measured (same matrix, same step) one
+    y_pred, psi = y, psi + (y - y_pred)
+    iters_fresh, y_fresh = correct(y_pred, psi, np.full(1, -1.0))
+    iters_carried, y_carried = correct(y_pred, psi, rate)
+    assert iters_fresh >= 2 and iters_carried == 1
+    scale = 1e-10 + 1e-9 * np.abs(y)  # the error test's units: within the corrector's tolerance of each other
+    assert np.sqrt(np.mean(((y_carried - y_fresh) / scale) ** 2)) < bdf.NEWTON_TOL
 
 
 def test_ndf_coefficients_are_those_of_shampine_and_reichelt():

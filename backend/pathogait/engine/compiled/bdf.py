@@ -5,7 +5,7 @@ The numerical differentiation formulas of Shampine & Reichelt (1997, "The MATLAB
 prediction is Σ D_j, the corrector a modified Newton iteration on (I − c J) d = c f − ψ − d with
 c = h / α_k, the local error error_const_k · d, and a step-size change re-spaces D with the matrices R(h'/h) U.
 The stiff linear term of the Slotine–Li law (−kd diag(M) s, eigenvalues near −3000 1/s) is what makes this
-cheaper than the explicit Dormand–Prince pairs there: about 2.5 right-hand-side evaluations per step instead
+cheaper than the explicit Dormand–Prince pairs there: about 1.8 right-hand-side evaluations per step instead
 of 6, at a similar step (the full state is accuracy-, not stability-limited at rtol 1e-9).
 
 The Newton matrix I − c J has the structure of a second-order system, J = [[0, I], [A, B]] (q̇ is the
