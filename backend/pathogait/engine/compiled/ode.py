@@ -238,10 +238,10 @@ def _integrate(x0, t0, t_max, h_max, rtol, atol, p, w, lim, ev, surface, watch, 
            g, state, scratch, 1 if use_bdf else 4)
     if use_bdf:
         # differences (8, 10); J; LU of the Newton matrix's Schur complement; pivots; R and R U; spare
-        # differences; seven vectors
+        # differences; seven vectors; the corrector's contraction rate with the current matrix and step
         bd = (np.zeros((bdf.MAX_ORDER + 3, 10)), np.empty((10, 10)), np.empty((5, 5)), np.empty(5),
               np.empty((2, bdf.MAX_ORDER + 1, bdf.MAX_ORDER + 1)), np.empty((bdf.MAX_ORDER + 1, 10)),
-              np.empty((7, 10)))
+              np.empty((7, 10)), np.full(1, -1.0))
         if state[3] == RUNNING:
             _start_bdf(t0, y, kst[0], p, w, lim, ws, cmd, app, stats, state, bd)
     while state[3] == RUNNING:
@@ -393,7 +393,7 @@ def _advance_bdf(t_max, h_max, rtol, atol, p, w, lim, ev, watch, stats, ws, cmd,
     """_advance for the full state by BDF (scipy's BDF step: corrector, error test, order selection after
     order + 1 equal steps), with the same events, surface test and segment store; state carries t, h_abs,
     segments, status, first event, order and equal steps between calls (the LU is redone on each call)."""
-    d_, jac, a, piv, mats, tmp, vec = bd
+    d_, jac, a, piv, mats, tmp, vec, rate = bd
     y_pred, psi, d, dy, f, f0 = vec[0], vec[1], vec[2], vec[3], vec[4], vec[5]
     t, h_abs, n = state[0], state[1], int(state[2])
     order, n_equal = int(state[9]), int(state[10])
@@ -430,9 +430,9 @@ def _advance_bdf(t_max, h_max, rtol, atol, p, w, lim, ev, watch, stats, ws, cmd,
                     if not bdf.newton_matrix(jac, c, a, piv):
                         state[3] = SINGULAR
                         break
-                    lu_ok = True
+                    lu_ok, rate[0] = True, -1.0
                 iters = bdf.corrector(t_new, y_pred, c, psi, jac, a, piv, rtol, atol, newton_tol, p, w, lim, ws, cmd,
-                                      app, y_new, d, dy, f, vec[6], stats)
+                                      app, y_new, d, dy, f, vec[6], rate, stats)
                 if iters > 0 or jac_current:
                     break
                 stats[0] += 11
@@ -457,7 +457,7 @@ def _advance_bdf(t_max, h_max, rtol, atol, p, w, lim, ev, watch, stats, ws, cmd,
             factor = max(bdf.MIN_FACTOR, _bdf_safety(iters) * err ** (-1.0 / (order + 1)))
             h_abs *= factor
             bdf.change_spacing(d_, order, factor, mats, tmp)
-            n_equal = 0
+            n_equal, rate[0] = 0, -1.0  # the LU is kept (as scipy), but c changes: its rate is not known
             stats[1] += 1
         if state[3] != RUNNING:
             break
