@@ -4,7 +4,6 @@
 import numpy as np
 import pytest
 import scipy.integrate
-
 from pathogait.control.actuation import TorqueLimits, apply_limits
 from pathogait.control.constraints import (
     ConstraintTargets,
@@ -14,11 +13,16 @@ from pathogait.control.constraints import (
     initial_configuration,
 )
 from pathogait.control.sliding_mode import ControllerGains, StepStart, commanded_torque
+from pathogait.engine.compiled import dopri, events
 from pathogait.engine.compiled import kernel as fk
-from pathogait.engine.compiled import ode as fast_ode
 from pathogait.engine.compiled import step as fast
 from pathogait.physics import dynamics
-from pathogait.physics.model import BipedParameters, point_jacobian, point_jacobian_rate, point_position
+from pathogait.physics.model import (
+    BipedParameters,
+    point_jacobian,
+    point_jacobian_rate,
+    point_position,
+)
 
 PARAMS = BipedParameters()
 P = np.array(PARAMS.vector)
@@ -42,12 +46,12 @@ def _states(n, scale):
 
 def test_tableau_is_scipys_rk45():
     rk = scipy.integrate.RK45
-    for mine, theirs in ((fast_ode.RK_C[:6], rk.C), (fast_ode.RK_A, rk.A), (fast_ode.RK_B, rk.B),
-                         (fast_ode.RK_E, rk.E), (fast_ode.RK_P, rk.P)):
+    for mine, theirs in ((dopri.RK_C[:6], rk.C), (dopri.RK_A, rk.A), (dopri.RK_B, rk.B),
+                         (dopri.RK_E, rk.E), (dopri.RK_P, rk.P)):
         np.testing.assert_allclose(mine, theirs, rtol=1e-15, atol=1e-15)
-    assert fast_ode.RK_C[6] == 1.0  # the FSAL stage
-    np.testing.assert_array_equal(fast_ode.RK_AB[1:6, :5], rk.A[1:])
-    np.testing.assert_array_equal(fast_ode.RK_AB[6], rk.B)
+    assert dopri.RK_C[6] == 1.0  # the FSAL stage
+    np.testing.assert_array_equal(dopri.RK_AB[1:6, :5], rk.A[1:])
+    np.testing.assert_array_equal(dopri.RK_AB[6], rk.B)
 
 
 @pytest.mark.parametrize("x", _states(6, 0.5))
@@ -156,8 +160,8 @@ def test_watch_step_keeps_a_margin_from_dipping_below_zero_within_one_step():
     curvature, times = 4000.0, np.array([0.0, 1e-3, 2e-3])
     margins = 6.0 - 2.0 * times - 0.5 * curvature * times**2  # a margin closing on a limit, concave
     state = np.full(9, np.nan)
-    assert fast_ode._watch_step(state, times[2], margins[2]) == np.inf  # history unknown
+    assert events.watch_step(state, times[2], margins[2]) == np.inf  # history unknown
     state[5:9] = times[0], margins[0], times[1], margins[1]
-    h = fast_ode._watch_step(state, times[2], margins[2])
+    h = events.watch_step(state, times[2], margins[2])
     assert h == pytest.approx(np.sqrt(2 * margins[2] / curvature), rel=1e-9)
     assert curvature * h**2 / 8 <= 0.25 * margins[2]  # the largest dip within the step: a quarter of the margin

@@ -42,7 +42,7 @@ class SimulationOptions:
     A binding is found at the ends of steps, so an excursion beyond a limit that begins and ends within one
     step would go unseen: the torques' margin from the limits, m (N m), can dip by at most h² |m̈| / 8 within
     a step of h. So the steps are also kept below √(2 m / |m̈|) with |m̈| estimated from the last three margins
-    (engine.compiled.ode._watch_step), which matters in the last milliseconds before touchdown, where q̈r and with it
+    (engine.compiled.events.watch_step), which matters in the last milliseconds before touchdown, where q̈r and with it
     |T̈| grow to 2e8 N m/s² as the swing knee straightens (below 1e5 over most of a step). Checked against
     the full state throughout (tests/test_engines_agree.py; 40 poliomyelitis walks, 5–100 %: same statuses,
     steps and periods, periods within 2e-9 s, applied torques within 1.2e-3 N m).

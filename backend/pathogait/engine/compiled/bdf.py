@@ -12,7 +12,7 @@ The Newton matrix I − c J has the structure of a second-order system, J = [[0,
 second half of the state): eliminating the first half leaves the 5 × 5 matrix I − c B − c² A (its Schur
 complement), so each factorisation and each solve is of size 5, not 10.
 
-The step loop with events lives in :mod:`pathogait.engine.compiled.ode`; here are its pieces, allocation-free.
+The step loop with events lives in :mod:`pathogait.engine.compiled.bdf_steps`; here are its pieces, allocation-free.
 """
 
 from __future__ import annotations

@@ -3,7 +3,7 @@
 ``simulate`` keeps everything around the integration (impact, post-step checks, summaries, convergence)
 for both engines; this module only replaces the step's integration and the sampling of its trajectory:
 the controller, muscle limits and forward dynamics of :mod:`pathogait.engine.compiled.kernel` integrated by
-the Dormand–Prince 5(4) method of :mod:`pathogait.engine.compiled.ode`.
+the integrators of :mod:`pathogait.engine.compiled.ode`.
 
 Every step starts on the sliding surface s = 0, and both laws keep it there while the applied torque is the
 commanded one: the motion is then q̇ = q̇r(q, t) (kernel.surface_state), a non-stiff ODE in q alone.
@@ -25,19 +25,20 @@ from pathogait.control.actuation import TorqueLimits
 from pathogait.control.constraints import ConstraintTargets
 from pathogait.control.sliding_mode import ControllerGains
 from pathogait.engine.compiled import kernel as fk
-from pathogait.engine.compiled import ode
+from pathogait.engine.compiled import ode, store
+from pathogait.engine.compiled.events import LIMIT_BINDS, SURFACE_REGAINED
 from pathogait.engine.options import EVENTS
 from pathogait.engine.steps import StepRun, StepStop, sample_times
 from pathogait.physics.model import BipedParameters
 
 AVAILABLE = fk.UNAVAILABLE_REASON is None
 UNAVAILABLE_REASON = fk.UNAVAILABLE_REASON
-SINGULAR = ode.SINGULAR
+SINGULAR = store.SINGULAR
 
 FAILURES = {
-    ode.STEP_TOO_SMALL: "Required step size is less than spacing between numbers.",
-    ode.SINGULAR: "linear algebra failed (Γ or M exactly singular)",
-    ode.TOO_MANY_STEPS: f"more than {ode.MAX_SEGMENTS} integration steps",
+    store.STEP_TOO_SMALL: "Required step size is less than spacing between numbers.",
+    store.SINGULAR: "linear algebra failed (Γ or M exactly singular)",
+    store.TOO_MANY_STEPS: f"more than {store.MAX_SEGMENTS} integration steps",
 }
 
 
@@ -89,7 +90,7 @@ def integrate_step(q0: np.ndarray, dq0: np.ndarray, targets: ConstraintTargets, 
 
     options: the engine.options.SimulationOptions (event thresholds, tolerances). surface: None (default) for the
     surface while no limit binds and the full state while one does (and until s has decayed within the
-    tolerances, ode.SURFACE_REGAINED); True for the surface throughout (exact only without muscle
+    tolerances, events.SURFACE_REGAINED); True for the surface throughout (exact only without muscle
     limits), False for the full state throughout. The tolerances are the options'
     surface_rtol/surface_atol on the surface (they bound q only) and compiled_rtol/compiled_atol on the full state,
     integrated by the options' full_state_method.
@@ -113,9 +114,9 @@ def integrate_step(q0: np.ndarray, dq0: np.ndarray, targets: ConstraintTargets, 
         nfev, rejected = nfev + int(stats[0]), rejected + int(stats[1])
         if n:
             stretches.append(Stretch(t0, n, seg, on_surface))
-        if event not in (ode.LIMIT_BINDS, ode.SURFACE_REGAINED):
+        if event not in (LIMIT_BINDS, SURFACE_REGAINED):
             return CompiledStep(int(status), int(event), float(t_end), x, tuple(stretches), (p, w, lim), nfev, rejected)
-        t0, on_surface = float(t_end), event == ode.SURFACE_REGAINED
+        t0, on_surface = float(t_end), event == SURFACE_REGAINED
 
 
 def full_state_rhs(x0: np.ndarray, targets: ConstraintTargets, limits: TorqueLimits, params: BipedParameters,
