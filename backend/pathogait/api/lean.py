@@ -162,10 +162,15 @@ def _skeleton(tree: dict) -> tuple[dict, list[float], list[int]]:
         sizes.append(0)
         return _PLACE
 
+    def item(value):
+        """A dict's value or a list's item in the skeleton."""
+        if isinstance(value, float):
+            return place(value)
+        return copied(value) if isinstance(value, (dict, list, tuple)) else value
+
     def copied(value):
         if isinstance(value, dict):
-            return {k: place(v) if isinstance(v, float) else copied(v) if isinstance(v, (dict, list, tuple)) else v
-                    for k, v in value.items()}
+            return {k: item(v) for k, v in value.items()}
         types = set(map(type, value))
         if types == {float}:
             found.extend(value)
@@ -173,8 +178,7 @@ def _skeleton(tree: dict) -> tuple[dict, list[float], list[int]]:
             return _PLACE
         if types <= _OTHER_LEAVES:
             return value
-        return [place(v) if isinstance(v, float) else copied(v) if isinstance(v, (dict, list, tuple)) else v
-                for v in value]
+        return [item(v) for v in value]
 
     return copied(tree), found, sizes
 
